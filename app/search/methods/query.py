@@ -1,0 +1,236 @@
+"""``query``: the thesis's query-based expert system, section 3.3.3.3.
+
+1. Filter (the selection of the relational query in section 3.3.3.3): gender equal, age within
+   +-5 years, height within +-5 cm of the description, boundaries inclusive. A filter whose answer is
+   unknown in the description is not applied; a record whose own value is unknown passes that filter
+   (it cannot be ruled out, and dropping it would be a false negative by construction).
+2. Match score over the seven facial attributes (face type, face tone, eye shape, eyebrow, lip, nose,
+   special mark): agreeing / compared (eqs. 3.1-3.4, Hamming distance on the compared positions), in
+   [0, 1]. An attribute unknown on either side is not compared, so the denominator is the number of
+   attributes known on both sides; the thesis's fixed length 7 assumes complete vectors. With nothing
+   compared the score is 0 and the explanation says so.
+3. Refinements the thesis adds ("Result and Discussion"):
+   - ``threshold``: keep only records with score >= threshold (a fraction; the thesis's 14.28 % is
+     1/7 = 0.1428).
+   - trusted attributes: the filters and the score use only the attributes named in ``trusted``; when
+     ``trusted`` is None and the description carries confidences, the answers the witness marked
+     "unsure" are left out (with every answer rated, that is exactly "the ones the witness is sure of").
+   - the closeness approximation, eqs. 3.5-3.8: AgeApprox = |age diff| / 5 years, HeightApprox =
+     |height diff| / 7.62 cm; records of equal score are ordered by AgeApprox + HeightApprox (a record
+     or description value that is unknown counts as 1, the edge of the window). It orders ties only:
+     the score is unchanged.
+   Final order: score desc, (fused witnesses only) number of witnesses whose filter the record
+   passed desc, approximation asc, gallery row asc.
+
+Several witnesses (fusion): the candidates are the union of the records admitted by each witness's
+filter (witnesses of one suspect disagree on age or height, and an intersection would turn one
+witness's error into a false negative); the score is pooled: sum of agreeing / sum of compared over
+all witnesses (the match score of the concatenated vectors, still in [0, 1]); the approximation is the
+mean over witnesses.
+
+Stats (Figure 3.3.13): counts left after the gender, age and height filters (each applied on top of
+the previous one) and after the threshold, for each witness, and the union.
+
+Where this departs from the thesis's text:
+- The worked example computes 3/7 * 100 as 23.34 %; 3/7 = 42.86 %. Also the example vectors of eqs.
+  3.2 and 3.4 ({1,3,1,4,3,5,2} vs {1,3,1,1,4,9,4}) differ in 4 places, so HD = 4 and the score is
+  (7 - 4) / 7 = 3/7 = 0.4286 (tested).
+- The thesis's approximation interval for height (7.62 cm) differs from its filter window (5 cm);
+  both are kept as printed: 7.62 cm orders, 5 cm filters.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from app.search.gallery import (
+    ATTRIBUTE_KEYS,
+    CONFIDENCE_UNSURE,
+    FACIAL_KEYS,
+    EncodedDescription,
+    Gallery,
+)
+from app.search.methods.base import Method, Ranking, check_arguments, top_k_order
+
+AGE_WINDOW = 5  # years, section 3.3.3.3 query
+HEIGHT_WINDOW = 5.0  # cm, section 3.3.3.3 query
+AGE_INTERVAL = 5.0  # years, eq. 3.7
+HEIGHT_INTERVAL = 7.62  # cm, eq. 3.8
+# Heights are stored as float32 of values rounded to 0.01 cm: a tolerance keeps "+-5 cm" inclusive.
+_HEIGHT_EPS = 1e-3
+
+
+def match_score(test: Sequence[int | None], train: Sequence[int | None]) -> float:
+    """Eqs. 3.1-3.4: (compared - Hamming distance) / compared over positions known in both vectors."""
+    pairs = [(a, b) for a, b in zip(test, train, strict=True) if a not in (None, 0) and b not in (None, 0)]
+    if not pairs:
+        return 0.0
+    return sum(a == b for a, b in pairs) / len(pairs)
+
+
+class QueryMethod(Method):
+    name = "query"
+    description = ("Thesis section 3.3.3.3: filter by gender, age +-5 years and height +-5 cm, then match "
+                   "score = agreeing / compared facial attributes (Hamming), ties by age/height closeness.")
+    learned = False
+
+    def __init__(self, *, use_confidence: bool = True, approximation_order: bool = True, name: str | None = None):
+        # use_confidence: drop "unsure" answers when no trusted list is given (thesis: trusted features).
+        self.use_confidence = use_confidence
+        self.approximation_order = approximation_order
+        if name:
+            self.name = name
+
+    def active_attributes(self, description: EncodedDescription, trusted: frozenset[str] | None) -> dict[str, str]:
+        """key -> why it is left out, for every attribute this description does not use."""
+        left_out: dict[str, str] = {}
+        for i, key in enumerate(ATTRIBUTE_KEYS):
+            if not description.known(key):
+                left_out[key] = "unknown in the description"
+            elif trusted is not None and key not in trusted:
+                left_out[key] = "not a trusted attribute"
+            elif trusted is None and self.use_confidence and description.confidence[i] == CONFIDENCE_UNSURE:
+                left_out[key] = "witness unsure (not trusted)"
+        return left_out
+
+    def _filter(self, gallery: Gallery, d: EncodedDescription, left_out: dict[str, str]) -> tuple[np.ndarray, dict]:
+        n = len(gallery)
+        keep = np.ones(n, dtype=bool)
+        counts: dict[str, Any] = {"total": n}
+        if "gender" not in left_out:
+            keep &= (gallery.gender == d.gender) | (gallery.gender < 0)
+        counts["after_gender"] = int(keep.sum())
+        if "age" not in left_out:
+            age = gallery.age
+            keep &= (np.abs(age.astype(np.int32) - d.age) <= AGE_WINDOW) | (age < 0)
+        counts["after_age"] = int(keep.sum())
+        if "height_cm" not in left_out:
+            h = gallery.height
+            with np.errstate(invalid="ignore"):
+                keep &= (np.abs(h - np.float32(d.height)) <= HEIGHT_WINDOW + _HEIGHT_EPS) | np.isnan(h)
+        counts["after_height"] = int(keep.sum())
+        counts["applied"] = [k for k in ("gender", "age", "height_cm") if k not in left_out]
+        return np.flatnonzero(keep), counts
+
+    def rank(self, gallery: Gallery, descriptions: Sequence[EncodedDescription], *, limit: int = 30,
+             trusted: Sequence[str] | None = None, threshold: float | None = None) -> Ranking:
+        descriptions, trusted_set = check_arguments(descriptions, limit, trusted, threshold)
+        n = len(gallery)
+        left_outs = [self.active_attributes(d, trusted_set) for d in descriptions]
+        per_witness: list[dict[str, Any]] = []
+        passed = np.zeros(n, dtype=np.int16)
+        for d, left_out in zip(descriptions, left_outs):
+            rows, counts = self._filter(gallery, d, left_out)
+            passed[rows] += 1
+            per_witness.append(counts)
+        candidates = np.flatnonzero(passed)
+        agree = np.zeros(len(candidates), dtype=np.int32)
+        compared = np.zeros(len(candidates), dtype=np.int32)
+        approx = np.zeros(len(candidates), dtype=np.float64)
+        cand_codes = gallery.codes[candidates]
+        for d, left_out in zip(descriptions, left_outs):
+            for j, key in enumerate(FACIAL_KEYS):
+                if key in left_out:
+                    continue
+                col = cand_codes[:, j]
+                known = col > 0
+                compared += known
+                agree += known & (col == d.codes[j])
+            approx += self._approximation(gallery, candidates, d, left_out)
+        approx /= len(descriptions)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            score = np.where(compared > 0, agree / np.maximum(compared, 1), 0.0)
+        after_threshold = len(candidates)
+        if threshold is not None:
+            keep = score >= float(threshold) - 1e-12
+            candidates, agree, compared, approx, score = (a[keep] for a in (candidates, agree, compared, approx, score))
+            after_threshold = len(candidates)
+        keys = [-score, -passed[candidates].astype(np.float64)]
+        if self.approximation_order:
+            keys.append(approx)
+        order = top_k_order(keys, limit)
+        top = candidates[order]
+        explanations = [self._explain(gallery, int(row), descriptions, left_outs, float(approx[pos]))
+                        for row, pos in zip(top, order)]
+        if len(descriptions) == 1:
+            search_space = dict(per_witness[0])
+        else:
+            search_space = {"total": n, "union": int(np.count_nonzero(passed)), "witnesses": per_witness}
+        search_space["after_threshold"] = after_threshold if threshold is not None else None
+        stats = {
+            "search_space": search_space,
+            "candidates": int(len(candidates)),
+            "fraction_kept": float(len(candidates) / n) if n else 0.0,
+            "threshold": threshold,
+        }
+        return Ranking(self.name, top, score[order].astype(np.float64), explanations, stats, candidates)
+
+    @staticmethod
+    def _approximation(gallery: Gallery, rows: np.ndarray, d: EncodedDescription, left_out: dict[str, str]):
+        """Eqs. 3.5-3.8 summed: |age diff| / 5 + |height diff| / 7.62; unknown on either side -> 1."""
+        out = np.zeros(len(rows), dtype=np.float64)
+        if "age" in left_out:
+            out += 1.0
+        else:
+            age = gallery.age[rows].astype(np.float64)
+            out += np.where(age >= 0, np.abs(age - d.age) / AGE_INTERVAL, 1.0)  # eqs. 3.5, 3.7
+        if "height_cm" in left_out:
+            out += 1.0
+        else:
+            h = gallery.height[rows].astype(np.float64)
+            with np.errstate(invalid="ignore"):
+                out += np.where(np.isfinite(h), np.abs(h - d.height) / HEIGHT_INTERVAL, 1.0)  # eqs. 3.6, 3.8
+        return out
+
+    def _explain(self, gallery: Gallery, row: int, descriptions: list[EncodedDescription],
+                 left_outs: list[dict[str, str]], approximation: float) -> dict[str, Any]:
+        witnesses = [self._explain_one(gallery, row, d, left_out) for d, left_out in zip(descriptions, left_outs)]
+        if len(witnesses) == 1:
+            out = witnesses[0]
+        else:
+            agreed = sum(len(w["agreed"]) for w in witnesses)
+            compared = sum(len(w["compared"]) for w in witnesses)
+            out = {"score": agreed / compared if compared else 0.0, "agreed_total": agreed,
+                   "compared_total": compared, "witnesses": witnesses}
+        out["approximation"] = approximation
+        return out
+
+    @staticmethod
+    def _explain_one(gallery: Gallery, row: int, d: EncodedDescription, left_out: dict[str, str]) -> dict[str, Any]:
+        record = gallery.record(row)
+        agreed, disagreed, compared = [], [], []
+        not_compared: dict[str, str] = {}
+        for key in FACIAL_KEYS:
+            if key in left_out:
+                not_compared[key] = left_out[key]
+            elif record[key] is None:
+                not_compared[key] = "unknown in the record"
+            else:
+                compared.append(key)
+                (agreed if record[key] == d.answer(key) else disagreed).append(key)
+        share = 1.0 / len(compared) if compared else 0.0
+        filters: dict[str, Any] = {}
+        for key, window in (("gender", None), ("age", AGE_WINDOW), ("height_cm", HEIGHT_WINDOW)):
+            if key in left_out:
+                filters[key] = {"applied": False, "reason": left_out[key]}
+            elif record[key] is None:
+                filters[key] = {"applied": True, "passed": True, "reason": "unknown in the record"}
+            elif key == "gender":
+                filters[key] = {"applied": True, "passed": record[key] == d.answer(key)}
+            else:
+                diff = abs(float(record[key]) - float(d.answer(key)))  # type: ignore[arg-type]
+                filters[key] = {"applied": True, "passed": diff <= window + _HEIGHT_EPS, "difference": round(diff, 2),
+                                "window": window,
+                                "approximation": round(diff / (AGE_INTERVAL if key == "age" else HEIGHT_INTERVAL), 4)}
+        return {
+            "score": len(agreed) * share,
+            "agreed": agreed,
+            "disagreed": disagreed,
+            "compared": compared,
+            "not_compared": not_compared,
+            "contributions": {key: (share if key in agreed else 0.0) for key in compared},
+            "filters": filters,
+        }
