@@ -1,0 +1,77 @@
+"""Request authentication (Bearer token or the console's HttpOnly cookie) and role checks."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Annotated
+
+from fastapi import Depends, Request
+from fastapi.security import OAuth2PasswordBearer
+
+from app.audit.service import Actor, record
+from app.auth.models import AuthToken, User
+from app.auth.service import authenticate
+from app.config import get_settings
+from app.db import SessionDep
+from app.errors import Forbidden, Unauthorized
+
+ROLE_RANK = {"officer": 1, "analyst": 2, "admin": 3}
+UNSAFE_METHODS = {"POST", "PUT", "PATCH", "DELETE"}
+CSRF_HEADER = "x-requested-with"
+
+oauth2_scheme = OAuth2PasswordBearer(tokenUrl="/api/auth/token", auto_error=False)
+
+
+@dataclass
+class Principal:
+    user: User
+    token: AuthToken
+    actor: Actor
+
+    @property
+    def role(self) -> str:
+        return self.user.role
+
+
+def client_ip(request: Request) -> str:
+    return request.client.host if request.client else ""
+
+
+def get_principal(request: Request, session: SessionDep,
+                  bearer: Annotated[str | None, Depends(oauth2_scheme)]) -> Principal:
+    token = bearer
+    if not token:
+        token = request.cookies.get(get_settings().cookie_name)
+        # A cookie rides along on cross-site requests; a custom header cannot without CORS, which is off.
+        if token and request.method in UNSAFE_METHODS and not request.headers.get(CSRF_HEADER):
+            raise Forbidden("Cookie sessions need the X-Requested-With header on changes (CSRF protection).")
+    if not token:
+        raise Unauthorized()
+    user, row = authenticate(session, token)
+    principal = Principal(user, row, Actor(user.id, user.username, client_ip(request)))
+    request.state.principal = principal
+    return principal
+
+
+CurrentPrincipal = Annotated[Principal, Depends(get_principal)]
+
+
+def require(role: str):
+    """Dependency: the caller's role must be at least `role` (officer < analyst < admin)."""
+
+    def dependency(request: Request, principal: CurrentPrincipal, session: SessionDep) -> Principal:
+        if ROLE_RANK[principal.role] < ROLE_RANK[role]:
+            record(session, principal.actor, "access.denied", outcome="denied",
+                   detail={"path": request.url.path, "method": request.method, "needs": role,
+                           "role": principal.role})
+            session.commit()
+            raise Forbidden(f"This needs the {role} role; your account is {principal.role}.",
+                            {"needs": role, "role": principal.role})
+        return principal
+
+    return dependency
+
+
+Officer = Annotated[Principal, Depends(require("officer"))]
+Analyst = Annotated[Principal, Depends(require("analyst"))]
+Admin = Annotated[Principal, Depends(require("admin"))]

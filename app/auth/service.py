@@ -1,0 +1,175 @@
+"""Accounts, password hashing and server-side sessions (opaque, revocable, hashed at rest)."""
+
+from __future__ import annotations
+
+import hashlib
+import secrets
+from datetime import timedelta
+
+from argon2 import PasswordHasher
+from argon2.exceptions import InvalidHashError, VerificationError
+from sqlalchemy import select, update
+from sqlalchemy.orm import Session
+
+from app.audit.service import Actor, record
+from app.auth.models import ROLES, AuthToken, User
+from app.common.types import utcnow
+from app.config import get_settings
+from app.errors import Conflict, InvalidInput, Locked, NotFound, Unauthorized
+
+_hasher = PasswordHasher()
+# Verified against when the username is unknown, so both paths cost one Argon2 verification.
+_DUMMY_HASH = _hasher.hash("not-a-real-password-" + secrets.token_hex(8))
+# Writing last_used_at on every request would make every read a write; a minute's granularity is plenty.
+_TOUCH_EVERY = timedelta(seconds=60)
+MIN_PASSWORD = 10
+
+
+def hash_password(password: str) -> str:
+    return _hasher.hash(password)
+
+
+def verify_password(password_hash: str, password: str) -> bool:
+    try:
+        return _hasher.verify(password_hash, password)
+    except (VerificationError, InvalidHashError):
+        return False
+
+
+def token_digest(token: str) -> str:
+    return hashlib.sha256(token.encode()).hexdigest()
+
+
+def check_password_rules(password: str) -> None:
+    if len(password) < MIN_PASSWORD:
+        raise InvalidInput(f"password: must be at least {MIN_PASSWORD} characters long",
+                           {"field": "password", "min_length": MIN_PASSWORD})
+    if len(password) > 256:
+        raise InvalidInput("password: must be at most 256 characters long", {"field": "password"})
+
+
+def create_user(session: Session, username: str, password: str, role: str, full_name: str = "",
+                actor: Actor | None = None) -> User:
+    if role not in ROLES:
+        raise InvalidInput(f"role: {role!r} is not allowed; allowed values: {', '.join(ROLES)}",
+                           {"field": "role", "allowed": list(ROLES)})
+    username = username.strip()
+    if not username or len(username) > 64 or not all(c.isalnum() or c in "._-@" for c in username):
+        raise InvalidInput("username: 1-64 characters of letters, digits and . _ - @",
+                           {"field": "username"})
+    check_password_rules(password)
+    if session.scalar(select(User.id).where(User.username == username)) is not None:
+        raise Conflict(f"username {username!r} is already taken", {"field": "username"})
+    user = User(username=username, password_hash=hash_password(password), role=role, full_name=full_name)
+    session.add(user)
+    session.flush()
+    record(session, actor, "account.create", object_type="user", object_id=user.id,
+           detail={"username": username, "role": role})
+    return user
+
+
+def login(session: Session, username: str, password: str, client_ip: str, user_agent: str) -> tuple[str, User]:
+    """Checks the password and opens a session. Commits failure bookkeeping itself before raising."""
+    settings = get_settings()
+    now = utcnow()
+    user = session.scalar(select(User).where(User.username == username))
+    actor = Actor(user.id if user else None, username[:64], client_ip)
+    if user is None:
+        verify_password(_DUMMY_HASH, password)
+        record(session, actor, "auth.login", outcome="failed", detail={"reason": "unknown user"})
+        session.commit()
+        raise Unauthorized("Wrong username or password.")
+    if user.locked_until and user.locked_until > now:
+        record(session, actor, "auth.login", object_type="user", object_id=user.id, outcome="denied",
+               detail={"reason": "locked"})
+        session.commit()
+        minutes = max(1, int((user.locked_until - now).total_seconds() // 60) + 1)
+        raise Locked(f"Too many failed logins: this account is locked for about {minutes} more minute(s).",
+                     {"locked_until": user.locked_until.isoformat()})
+    if not verify_password(user.password_hash, password):
+        user.failed_logins += 1
+        locked = user.failed_logins >= settings.login_max_failures
+        if locked:
+            user.locked_until = now + timedelta(minutes=settings.login_lockout_minutes)
+            user.failed_logins = 0
+        record(session, actor, "auth.login", object_type="user", object_id=user.id, outcome="failed",
+               detail={"reason": "wrong password", "locked": locked})
+        session.commit()
+        raise Unauthorized("Wrong username or password.")
+    if not user.is_active:
+        record(session, actor, "auth.login", object_type="user", object_id=user.id, outcome="denied",
+               detail={"reason": "disabled"})
+        session.commit()
+        raise Unauthorized("This account is disabled; ask an administrator.")
+    user.failed_logins = 0
+    user.locked_until = None
+    token = secrets.token_urlsafe(32)
+    session.add(AuthToken(
+        token_hash=token_digest(token), user_id=user.id, created_at=now, last_used_at=now,
+        expires_at=now + timedelta(hours=settings.token_absolute_hours),
+        client_ip=client_ip[:64], user_agent=user_agent[:300],
+    ))
+    record(session, actor, "auth.login", object_type="user", object_id=user.id)
+    return token, user
+
+
+def authenticate(session: Session, token: str) -> tuple[User, AuthToken]:
+    settings = get_settings()
+    now = utcnow()
+    row = session.scalar(select(AuthToken).where(AuthToken.token_hash == token_digest(token)))
+    if row is None or row.revoked_at is not None:
+        raise Unauthorized("This session is not valid (logged out or never issued). Log in again.")
+    if row.expires_at <= now:
+        raise Unauthorized("This session reached its 12-hour limit. Log in again.")
+    if row.last_used_at + timedelta(minutes=settings.token_idle_minutes) <= now:
+        raise Unauthorized(f"This session was idle for more than {settings.token_idle_minutes} minutes. "
+                           "Log in again.")
+    user = session.get(User, row.user_id)
+    if user is None or not user.is_active:
+        raise Unauthorized("This account is disabled; ask an administrator.")
+    if now - row.last_used_at >= _TOUCH_EVERY:
+        row.last_used_at = now
+    return user, row
+
+
+def logout(session: Session, token_row: AuthToken, actor: Actor) -> None:
+    token_row.revoked_at = utcnow()
+    record(session, actor, "auth.logout", object_type="user", object_id=token_row.user_id)
+
+
+def revoke_all(session: Session, user_id: int) -> None:
+    session.execute(update(AuthToken).where(AuthToken.user_id == user_id, AuthToken.revoked_at.is_(None))
+                    .values(revoked_at=utcnow()))
+
+
+def update_user(session: Session, user_id: int, actor: Actor, *, role: str | None = None,
+                is_active: bool | None = None, password: str | None = None,
+                full_name: str | None = None) -> User:
+    user = session.get(User, user_id)
+    if user is None:
+        raise NotFound(f"no account with id {user_id}")
+    changes: dict[str, object] = {}
+    if role is not None and role != user.role:
+        if role not in ROLES:
+            raise InvalidInput(f"role: {role!r} is not allowed; allowed values: {', '.join(ROLES)}",
+                               {"field": "role", "allowed": list(ROLES)})
+        changes["role"] = [user.role, role]
+        user.role = role
+    if full_name is not None and full_name != user.full_name:
+        changes["full_name"] = [user.full_name, full_name]
+        user.full_name = full_name
+    if is_active is not None and is_active != user.is_active:
+        changes["is_active"] = [user.is_active, is_active]
+        user.is_active = is_active
+        if not is_active:
+            revoke_all(session, user.id)
+    if password is not None:
+        check_password_rules(password)
+        user.password_hash = hash_password(password)
+        user.failed_logins = 0
+        user.locked_until = None
+        revoke_all(session, user.id)
+        changes["password"] = "changed"
+    if changes:
+        record(session, actor, "account.update", object_type="user", object_id=user.id, detail=changes)
+    return user

@@ -1,0 +1,159 @@
+"""python -m app migrate | serve | worker | create-user | seed | evaluate | audit-verify"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+
+from app.config import ROOT, get_settings
+
+
+def _alembic_config():  # noqa: ANN202
+    from alembic.config import Config
+
+    config = Config()
+    config.set_main_option("script_location", str(ROOT / "migrations"))
+    config.set_main_option("sqlalchemy.url", get_settings().database_url.replace("%", "%%"))
+    return config
+
+
+def migrate(revision: str = "head") -> None:
+    from alembic import command
+
+    command.upgrade(_alembic_config(), revision)
+
+
+def downgrade(revision: str) -> None:
+    from alembic import command
+
+    command.downgrade(_alembic_config(), revision)
+
+
+def at_head() -> bool:
+    from alembic.runtime.migration import MigrationContext
+    from alembic.script import ScriptDirectory
+
+    from app.db import get_engine
+
+    script = ScriptDirectory.from_config(_alembic_config())
+    with get_engine().connect() as connection:
+        current = set(MigrationContext.configure(connection).get_current_heads())
+    return current == set(script.get_heads())
+
+
+def cmd_serve(args: argparse.Namespace) -> None:
+    import uvicorn
+
+    settings = get_settings()
+    if not at_head():
+        if settings.is_sqlite:
+            logging.getLogger("app").warning("database is not at the latest migration: migrating now")
+            migrate()
+        else:
+            sys.exit("The database is not at the latest migration: run `python -m app migrate` first.")
+    uvicorn.run("app.main:create_app", factory=True, host=args.host or settings.host,
+                port=args.port or settings.port, proxy_headers=False, log_level="info")
+
+
+def cmd_worker(args: argparse.Namespace) -> None:
+    from app.jobs.runner import run_worker
+
+    run_worker(args.threads)
+
+
+def cmd_create_user(args: argparse.Namespace) -> None:
+    from app.auth.service import create_user
+    from app.db import session_scope
+    from app.errors import AppError
+
+    if not args.password_stdin:
+        sys.exit("Pass --password-stdin and write the password on standard input.")
+    password = sys.stdin.readline().rstrip("\r\n")
+    try:
+        with session_scope() as session:
+            user = create_user(session, args.username, password, args.role, args.full_name)
+            print(f"created {user.role} {user.username!r} (id {user.id})")
+    except AppError as error:
+        sys.exit(f"error: {error.message}")
+
+
+def cmd_seed(args: argparse.Namespace) -> None:
+    from app.seed import seed
+
+    print(seed(force=args.force))
+
+
+def cmd_evaluate(args: argparse.Namespace) -> None:
+    from app.search.evaluation import run_evaluation
+
+    result = run_evaluation(persons=args.persons, train_views=args.train_views, test_views=args.test_views,
+                            seed=args.seed, methods=args.methods or None)
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2))
+    else:
+        print(result.format_table())
+
+
+def cmd_audit_verify(_: argparse.Namespace) -> None:
+    from app.audit.service import verify_chain
+    from app.db import session_scope
+
+    with session_scope() as session:
+        report = verify_chain(session)
+    if report.ok:
+        print(f"audit chain intact: {report.checked} row(s) checked")
+    else:
+        print(f"AUDIT CHAIN BROKEN at row {report.first_bad_id}: {report.problem} "
+              f"({report.checked} row(s) verified before it)")
+        sys.exit(2)
+
+
+def main(argv: list[str] | None = None) -> None:
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    parser = argparse.ArgumentParser(prog="python -m app", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("migrate", help="apply every migration to DATABASE_URL")
+    p.add_argument("revision", nargs="?", default="head")
+    p.set_defaults(func=lambda a: migrate(a.revision))
+
+    p = sub.add_parser("downgrade", help="revert migrations down to REVISION (e.g. base)")
+    p.add_argument("revision")
+    p.set_defaults(func=lambda a: downgrade(a.revision))
+
+    p = sub.add_parser("serve", help="API + web console (+ the sketch worker in the embedded default)")
+    p.add_argument("--host")
+    p.add_argument("--port", type=int)
+    p.set_defaults(func=cmd_serve)
+
+    p = sub.add_parser("worker", help="a sketch-job worker process")
+    p.add_argument("--threads", type=int, default=1)
+    p.set_defaults(func=cmd_worker)
+
+    p = sub.add_parser("create-user", help="make an account (password read from stdin)")
+    p.add_argument("username")
+    p.add_argument("--role", required=True, choices=["admin", "analyst", "officer"])
+    p.add_argument("--password-stdin", action="store_true")
+    p.add_argument("--full-name", default="")
+    p.set_defaults(func=cmd_create_user)
+
+    p = sub.add_parser("seed", help="load seed_data/ into an empty database")
+    p.add_argument("--force", action="store_true", help="load even if records exist (skips duplicates)")
+    p.set_defaults(func=cmd_seed)
+
+    p = sub.add_parser("evaluate", help="top-k accuracy of every ranking method on simulated witnesses")
+    p.add_argument("--persons", type=int, default=300)
+    p.add_argument("--train-views", type=int, default=5)
+    p.add_argument("--test-views", type=int, default=2)
+    p.add_argument("--seed", type=int, default=2024)
+    p.add_argument("--methods", nargs="*")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("audit-verify", help="check the audit trail's hash chain")
+    p.set_defaults(func=cmd_audit_verify)
+
+    args = parser.parse_args(argv)
+    args.func(args)

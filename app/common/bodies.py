@@ -1,0 +1,33 @@
+"""Raw request bodies (CSV files, images) with size limits enforced while reading."""
+
+from __future__ import annotations
+
+from fastapi import Request
+
+from app.errors import PayloadTooLarge, UnsupportedMediaType
+
+CSV_TYPES = ("text/csv", "application/csv")
+
+CSV_BODY = {"requestBody": {"required": True, "content": {"text/csv": {"schema": {"type": "string"}}}}}
+
+
+async def read_limited(request: Request, limit: int, what: str) -> bytes:
+    declared = request.headers.get("content-length")
+    if declared and declared.isdigit() and int(declared) > limit:
+        raise PayloadTooLarge(f"{what} is {int(declared):,} bytes; the limit is {limit:,} bytes.")
+    chunks: list[bytes] = []
+    size = 0
+    async for chunk in request.stream():
+        size += len(chunk)
+        if size > limit:
+            raise PayloadTooLarge(f"{what} is larger than the limit of {limit:,} bytes.")
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+async def read_csv(request: Request, limit: int) -> bytes:
+    content_type = request.headers.get("content-type", "").split(";")[0].strip().lower()
+    if content_type not in CSV_TYPES:
+        raise UnsupportedMediaType(f"Send the file as a text/csv body (got {content_type or 'no content type'}).",
+                                   {"expected": "text/csv"})
+    return await read_limited(request, limit, "The CSV file")

@@ -1,0 +1,69 @@
+"""One Settings object for the whole service, read from the environment with safe embedded defaults."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from pydantic import Field, model_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="EYEWITNESS_", extra="ignore")
+
+    # The contract's names are unprefixed: DATABASE_URL and PORT.
+    database_url: str = Field(default="", validation_alias="DATABASE_URL")
+    port: int = Field(default=8000, validation_alias="PORT")
+    host: str = "127.0.0.1"
+    environment: str = "development"  # development | production | test
+    data_dir: Path = ROOT / "var"
+    frontend_dist: Path = ROOT / "frontend" / "dist"
+    seed_dir: Path = ROOT / "seed_data"
+
+    # Sessions (issue: 30-minute idle, 12-hour absolute expiry).
+    token_idle_minutes: int = 30
+    token_absolute_hours: int = 12
+    login_max_failures: int = 5
+    login_lockout_minutes: int = 10
+    cookie_secure: bool = False  # set true behind TLS in production
+    cookie_name: str = "eyewitness_session"
+
+    # Jobs: the embedded default runs a worker inside `serve`; PostgreSQL deployments run `worker`s.
+    embedded_worker: bool | None = None  # None: on for SQLite, off for PostgreSQL
+    worker_threads: int = 1
+    job_heartbeat_seconds: float = 5.0
+    job_stale_seconds: float = 60.0
+    job_max_attempts: int = 3
+    huey_url: str = ""  # empty: SQLite queue next to the database, or the same PostgreSQL database
+
+    # Limits on input.
+    max_csv_bytes: int = 20 * 1024 * 1024
+    max_csv_rows: int = 200_000
+    max_photo_bytes: int = 10 * 1024 * 1024
+    max_free_text: int = 10_000
+
+    @model_validator(mode="after")
+    def _defaults(self) -> "Settings":
+        if not self.database_url:
+            self.database_url = f"sqlite:///{self.data_dir / 'eyewitness.db'}"
+        if self.database_url.startswith("postgres://"):
+            self.database_url = "postgresql+psycopg://" + self.database_url[len("postgres://"):]
+        elif self.database_url.startswith("postgresql://"):
+            self.database_url = "postgresql+psycopg://" + self.database_url[len("postgresql://"):]
+        if self.embedded_worker is None:
+            self.embedded_worker = self.is_sqlite
+        if self.environment == "production" and not self.cookie_secure:
+            raise ValueError("EYEWITNESS_COOKIE_SECURE must be true when EYEWITNESS_ENVIRONMENT=production")
+        return self
+
+    @property
+    def is_sqlite(self) -> bool:
+        return self.database_url.startswith("sqlite")
+
+
+@lru_cache
+def get_settings() -> Settings:
+    return Settings()

@@ -1,0 +1,90 @@
+"""One error base class with a status code, rendered as {"error": ..., "detail": ...}."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel
+
+
+class ErrorBody(BaseModel):
+    error: str
+    detail: Any = None
+
+
+class AppError(Exception):
+    status_code = 400
+    error = "bad_request"
+
+    def __init__(self, message: str, detail: Any = None, *, headers: dict[str, str] | None = None):
+        super().__init__(message)
+        self.message = message
+        self.detail = detail
+        self.headers = headers
+
+    def body(self) -> dict[str, Any]:
+        return {"error": self.error, "message": self.message, "detail": self.detail}
+
+
+class NotFound(AppError):
+    status_code = 404
+    error = "not_found"
+
+
+class Conflict(AppError):
+    status_code = 409
+    error = "conflict"
+
+
+class InvalidInput(AppError):
+    status_code = 422
+    error = "invalid_input"
+
+
+class Unauthorized(AppError):
+    status_code = 401
+    error = "not_authenticated"
+
+    def __init__(self, message: str = "Log in first: this needs a valid session.", detail: Any = None):
+        super().__init__(message, detail, headers={"WWW-Authenticate": "Bearer"})
+
+
+class Forbidden(AppError):
+    status_code = 403
+    error = "forbidden"
+
+
+class Locked(AppError):
+    status_code = 423
+    error = "account_locked"
+
+
+class PayloadTooLarge(AppError):
+    status_code = 413
+    error = "payload_too_large"
+
+
+class UnsupportedMediaType(AppError):
+    status_code = 415
+    error = "unsupported_media_type"
+
+
+class ServiceUnavailable(AppError):
+    status_code = 503
+    error = "service_unavailable"
+
+
+ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
+    401: {"model": ErrorBody, "description": "Not logged in, or the session expired"},
+    403: {"model": ErrorBody, "description": "The account's role does not allow this"},
+    422: {"model": ErrorBody, "description": "Invalid input: names the field and its allowed values"},
+}
+
+
+def responses(*codes: int) -> dict[int | str, dict[str, Any]]:
+    out = dict(ERROR_RESPONSES)
+    descriptions = {404: "Not found", 409: "Conflict", 413: "Too large", 415: "Wrong content type",
+                    423: "Account locked", 503: "Database unavailable, try again"}
+    for code in codes:
+        out[code] = {"model": ErrorBody, "description": descriptions.get(code, "Error")}
+    return out

@@ -1,0 +1,32 @@
+"""The Huey queue: SQLite file next to the embedded database, PostgreSQL when deployed.
+
+The queue only carries "run job N" messages; the job row in the app database is the truth (status,
+progress, attempts, heartbeat), so a lost message or a dead worker is repaired by the sweeper.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from huey import Huey, PostgresHuey, SqliteHuey
+
+from app.config import get_settings
+
+
+@lru_cache
+def get_huey() -> Huey:
+    settings = get_settings()
+    url = settings.huey_url or settings.database_url
+    if url.startswith("sqlite"):
+        path = url.split("///", 1)[-1]
+        if not path or path == ":memory:":
+            path = str(settings.data_dir / "huey.db")
+        else:
+            path = path.rsplit(".", 1)[0] + ".huey.db"
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        return SqliteHuey(name="eyewitness", filename=path, utc=True)
+    dsn = url.replace("postgresql+psycopg://", "postgresql://", 1)
+    return PostgresHuey(name="eyewitness", dsn=dsn, utc=True)
+
+
+huey = get_huey()

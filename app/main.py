@@ -1,0 +1,200 @@
+"""App factory: routers, error handlers, security headers and the built web console."""
+
+from __future__ import annotations
+
+import logging
+import uuid
+from contextlib import asynccontextmanager
+from pathlib import Path
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+from sqlalchemy import text
+from sqlalchemy.exc import DBAPIError, OperationalError, TimeoutError as PoolTimeout
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from app import vocabulary
+from app.config import get_settings
+from app.db import get_engine
+from app.errors import AppError
+
+log = logging.getLogger("app")
+
+API_CSP = "default-src 'none'; frame-ancestors 'none'"
+CONSOLE_CSP = ("default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'; "
+               "script-src 'self'; connect-src 'self'; media-src 'self' blob:; frame-src 'self'; "
+               "frame-ancestors 'self'; base-uri 'none'; form-action 'self'; object-src 'none'")
+# The recorded 3-D view is one self-contained viser page with inline scripts, shown in an iframe.
+SCENE_CSP = ("default-src 'self' data: blob:; script-src 'self' 'unsafe-inline' 'unsafe-eval' blob:; "
+             "style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; worker-src 'self' blob:; "
+             "connect-src 'self' data: blob:; font-src 'self' data:; frame-ancestors 'self'; object-src 'none'")
+
+
+def _validation_detail(error: RequestValidationError) -> list[dict]:
+    out = []
+    for item in error.errors():
+        location = [str(p) for p in item.get("loc", ()) if p not in ("body",)]
+        message = str(item.get("msg", "invalid value")).removeprefix("Value error, ")
+        out.append({"field": ".".join(location), "message": message, "type": item.get("type")})
+    return out
+
+
+def create_app() -> FastAPI:
+    settings = get_settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):  # noqa: ANN202
+        from app.jobs.runner import start_embedded_worker, stop_embedded_worker
+
+        consumer = start_embedded_worker() if settings.embedded_worker else None
+        try:
+            yield
+        finally:
+            if consumer is not None:
+                stop_embedded_worker(consumer)
+
+    app = FastAPI(
+        title="Eyewitness identification service",
+        version="0.1.0",
+        description=(
+            "Possible matches for a suspect from what an eyewitness remembers (after the thesis's chapter 3), "
+            "and a composite sketch drawn by a simulated NAO arm when no record matches (chapter 4). "
+            "Results are possible matches for an investigator to review, never identifications."
+        ),
+        lifespan=lifespan,
+        openapi_url="/api/openapi.json",
+        docs_url="/docs",
+        redoc_url=None,
+    )
+
+    @app.exception_handler(AppError)
+    async def app_error(_: Request, exc: AppError) -> JSONResponse:
+        return JSONResponse(exc.body(), status_code=exc.status_code, headers=exc.headers)
+
+    @app.exception_handler(RequestValidationError)
+    async def validation_error(_: Request, exc: RequestValidationError) -> JSONResponse:
+        detail = _validation_detail(exc)
+        message = "; ".join(d["message"] if d["field"] and d["message"].startswith(d["field"].split(".")[-1])
+                            else f"{d['field'] or 'body'}: {d['message']}" for d in detail[:5])
+        return JSONResponse({"error": "invalid_input", "message": message, "detail": detail}, status_code=422)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def http_error(_: Request, exc: StarletteHTTPException) -> JSONResponse:
+        names = {404: "not_found", 405: "method_not_allowed"}
+        return JSONResponse({"error": names.get(exc.status_code, "http_error"), "message": str(exc.detail),
+                             "detail": None}, status_code=exc.status_code, headers=getattr(exc, "headers", None))
+
+    @app.exception_handler(OperationalError)
+    @app.exception_handler(PoolTimeout)
+    async def database_down(_: Request, exc: Exception) -> JSONResponse:
+        log.warning("database unavailable: %s", exc)
+        return JSONResponse({"error": "service_unavailable", "message": "The database is unavailable right "
+                             "now; nothing was changed. Try again in a few seconds.", "detail": None},
+                            status_code=503, headers={"Retry-After": "5"})
+
+    @app.exception_handler(DBAPIError)
+    async def database_error(request: Request, exc: DBAPIError) -> JSONResponse:
+        if exc.connection_invalidated:
+            return await database_down(request, exc)
+        incident = uuid.uuid4().hex[:12]
+        log.exception("database error %s", incident)
+        return JSONResponse({"error": "internal_error", "message": f"Unexpected database error (incident "
+                             f"{incident}); nothing was changed.", "detail": None}, status_code=500)
+
+    @app.exception_handler(Exception)
+    async def unexpected(_: Request, exc: Exception) -> JSONResponse:
+        incident = uuid.uuid4().hex[:12]
+        log.exception("unexpected error %s", incident, exc_info=exc)
+        return JSONResponse({"error": "internal_error", "message": f"Unexpected error (incident {incident}); "
+                             "nothing was changed.", "detail": None}, status_code=500)
+
+    @app.middleware("http")
+    async def security_headers(request: Request, call_next):  # noqa: ANN001, ANN202
+        response: Response = await call_next(request)
+        path = request.url.path
+        headers = response.headers
+        headers.setdefault("X-Content-Type-Options", "nosniff")
+        headers.setdefault("Referrer-Policy", "no-referrer")
+        headers.setdefault("Permissions-Policy", "camera=(), geolocation=(), microphone=(self)")
+        headers.setdefault("Cross-Origin-Opener-Policy", "same-origin")
+        if path.startswith("/api/"):
+            headers["Cache-Control"] = "no-store"
+            if path.endswith("/scene.html"):
+                headers["Content-Security-Policy"] = SCENE_CSP
+                headers["X-Frame-Options"] = "SAMEORIGIN"
+            elif path.endswith(".svg"):
+                headers["Content-Security-Policy"] = "default-src 'none'; style-src 'unsafe-inline'; " \
+                                                     "frame-ancestors 'self'"
+            else:
+                headers.setdefault("Content-Security-Policy", API_CSP)
+                headers.setdefault("X-Frame-Options", "DENY")
+        elif path.startswith("/docs"):
+            headers.setdefault("X-Frame-Options", "DENY")
+        else:
+            headers.setdefault("Content-Security-Policy", CONSOLE_CSP)
+            headers.setdefault("X-Frame-Options", "SAMEORIGIN")
+        return response
+
+    @app.get("/api/health", tags=["service"], operation_id="health")
+    def health() -> JSONResponse:
+        """200 when the service and its database answer (no login)."""
+        try:
+            with get_engine().connect() as connection:
+                connection.execute(text("SELECT 1"))
+        except Exception:  # noqa: BLE001 - any failure means "not healthy"
+            return JSONResponse({"status": "unavailable", "database": "down"}, status_code=503)
+        return JSONResponse({"status": "ok", "database": "ok"})
+
+    @app.get("/api/vocabulary", tags=["service"], operation_id="get_vocabulary")
+    def get_vocabulary() -> dict:
+        """Every attribute, code, label and band (thesis Tables 3.3.1-3.3.10): the console never hard-codes them."""
+        return vocabulary.as_dict()
+
+    from app.audit.router import router as audit_router
+    from app.auth.router import router as auth_router
+    from app.cases.router import router as cases_router
+    from app.persons.router import router as persons_router
+    from app.views.router import router as views_router
+
+    for router in (auth_router, audit_router, persons_router, views_router, cases_router):
+        app.include_router(router)
+    for module in ("app.search.router", "app.roughset.router", "app.calibration.router",
+                   "app.kinematics.router", "app.sketches.router", "app.prototypes.router"):
+        _include_if_present(app, module)
+
+    _mount_console(app, settings.frontend_dist)
+    return app
+
+
+def _include_if_present(app: FastAPI, module: str) -> None:
+    import importlib
+
+    try:
+        router = importlib.import_module(module).router
+    except ModuleNotFoundError as error:
+        if error.name and module.startswith(error.name):
+            return
+        raise
+    app.include_router(router)
+
+
+def _mount_console(app: FastAPI, dist: Path) -> None:
+    index = dist / "index.html"
+    if (dist / "assets").is_dir():
+        app.mount("/assets", StaticFiles(directory=dist / "assets"), name="assets")
+
+    @app.get("/", include_in_schema=False)
+    @app.get("/{path:path}", include_in_schema=False)
+    def console(path: str = "") -> Response:
+        if path.startswith("api/") or path == "api":
+            return JSONResponse({"error": "not_found", "message": f"no API route /{path}", "detail": None},
+                                status_code=404)
+        candidate = (dist / path).resolve()
+        if path and candidate.is_file() and dist.resolve() in candidate.parents:
+            return FileResponse(candidate)
+        if index.is_file():
+            return FileResponse(index, headers={"Cache-Control": "no-cache"})
+        return JSONResponse({"error": "console_not_built", "message": "The web console is not built; run "
+                             "`make run` (it builds frontend/).", "detail": None}, status_code=503)

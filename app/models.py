@@ -1,0 +1,14 @@
+"""Every table, imported in one place for Alembic and the tests."""
+
+from app.audit.models import AuditEvent
+from app.auth.models import AuthToken, User
+from app.cases.models import Case, Statement, StatementDraft
+from app.db import Base
+from app.persons.models import DataVersion, Person, PersonPhoto, PersonVersion
+from app.search.models import ModelVersion, SearchRun
+from app.sketches.models import SketchFile, SketchJob
+from app.views.models import TrainingView
+
+__all__ = ["AuditEvent", "AuthToken", "Base", "Case", "DataVersion", "ModelVersion", "Person", "PersonPhoto",
+           "PersonVersion", "SearchRun", "SketchFile", "SketchJob", "Statement", "StatementDraft",
+           "TrainingView", "User"]

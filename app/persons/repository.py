@@ -1,0 +1,109 @@
+"""Every query on person records lives here."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+
+from sqlalchemy import Select, func, select
+from sqlalchemy.orm import Session
+
+from app.persons.models import Person, PersonPhoto, PersonVersion
+
+
+def get(session: Session, person_id: int) -> Person | None:
+    return session.get(Person, person_id)
+
+
+def by_external_id(session: Session, external_id: str) -> Person | None:
+    return session.scalar(select(Person).where(Person.external_id == external_id))
+
+
+def existing_external_ids(session: Session, external_ids: Sequence[str]) -> set[str]:
+    found: set[str] = set()
+    ids = list(external_ids)
+    for start in range(0, len(ids), 500):
+        chunk = ids[start:start + 500]
+        found.update(session.scalars(select(Person.external_id).where(Person.external_id.in_(chunk))))
+    return found
+
+
+def ids_by_external_id(session: Session, external_ids: Sequence[str]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    ids = list(external_ids)
+    for start in range(0, len(ids), 500):
+        chunk = ids[start:start + 500]
+        out.update(session.execute(select(Person.external_id, Person.id)
+                                   .where(Person.external_id.in_(chunk), Person.deleted_at.is_(None))).tuples())
+    return out
+
+
+def filtered(stmt: Select, *, search: str | None, include_deleted: bool,
+             filters: dict[str, object], age_min: int | None, age_max: int | None,
+             height_min: float | None, height_max: float | None) -> Select:
+    if not include_deleted:
+        stmt = stmt.where(Person.deleted_at.is_(None))
+    if search:
+        stmt = stmt.where(Person.external_id.contains(search, autoescape=True))
+    for key, value in filters.items():
+        if value is not None:
+            stmt = stmt.where(getattr(Person, key) == value)
+    if age_min is not None:
+        stmt = stmt.where(Person.age >= age_min)
+    if age_max is not None:
+        stmt = stmt.where(Person.age <= age_max)
+    if height_min is not None:
+        stmt = stmt.where(Person.height_cm >= height_min)
+    if height_max is not None:
+        stmt = stmt.where(Person.height_cm <= height_max)
+    return stmt
+
+
+def page(session: Session, *, offset: int, limit: int, sort: str, **criteria) -> tuple[list[Person], int]:  # noqa: ANN003
+    base = filtered(select(Person), **criteria)
+    total = session.scalar(filtered(select(func.count(Person.id)), **criteria)) or 0
+    column = {"external_id": Person.external_id, "created_at": Person.created_at,
+              "updated_at": Person.updated_at, "age": Person.age, "id": Person.id}[sort.lstrip("-")]
+    order = column.desc() if sort.startswith("-") else column.asc()
+    rows = session.scalars(base.order_by(order, Person.id).offset(offset).limit(limit)).all()
+    return list(rows), total
+
+
+def iter_active(session: Session, batch: int = 5000) -> Iterator[Person]:
+    last = 0
+    while True:
+        rows = session.scalars(select(Person).where(Person.deleted_at.is_(None), Person.id > last)
+                               .order_by(Person.id).limit(batch)).all()
+        if not rows:
+            return
+        yield from rows
+        last = rows[-1].id
+
+
+def versions(session: Session, person_id: int) -> list[PersonVersion]:
+    return list(session.scalars(select(PersonVersion).where(PersonVersion.person_id == person_id)
+                                .order_by(PersonVersion.version)))
+
+
+def photos(session: Session, person_ids: Sequence[int]) -> dict[int, list[PersonPhoto]]:
+    out: dict[int, list[PersonPhoto]] = {pid: [] for pid in person_ids}
+    if not person_ids:
+        return out
+    rows = session.execute(
+        select(PersonPhoto.id, PersonPhoto.person_id, PersonPhoto.content_type, PersonPhoto.width,
+               PersonPhoto.height, PersonPhoto.size_bytes)
+        .where(PersonPhoto.person_id.in_(list(person_ids)), PersonPhoto.deleted_at.is_(None))
+        .order_by(PersonPhoto.id)
+    ).all()
+    for row in rows:
+        out[row.person_id].append(row)  # type: ignore[arg-type]
+    return out
+
+
+def photo(session: Session, person_id: int, photo_id: int) -> PersonPhoto | None:
+    return session.scalar(select(PersonPhoto).where(PersonPhoto.id == photo_id,
+                                                    PersonPhoto.person_id == person_id,
+                                                    PersonPhoto.deleted_at.is_(None)))
+
+
+def count_active(session: Session) -> int:
+    return session.scalar(select(func.count(Person.id)).where(Person.deleted_at.is_(None))) or 0

@@ -1,0 +1,227 @@
+"""Person records: create, change, soft-delete with full history; CSV import/export; photos."""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from collections.abc import Iterable
+from typing import Any
+
+from sqlalchemy.orm import Session
+
+from app import vocabulary as vocab
+from app.audit.service import Actor, record
+from app.common import versions
+from app.common.csvio import CsvRejected, parse_csv, write_csv
+from app.common.images import decode
+from app.common.types import utcnow
+from app.config import get_settings
+from app.errors import Conflict, InvalidInput, NotFound, PayloadTooLarge
+from app.persons import repository
+from app.persons.models import Person, PersonPhoto, PersonVersion
+from app.persons.schemas import EXTERNAL_ID_PATTERN, PersonCreate, PersonOut, PersonUpdate, PhotoOut
+
+REQUIRED_ON_RECORD = ("gender", "age", "height_cm")
+
+
+def snapshot(person: Person) -> dict[str, Any]:
+    data: dict[str, Any] = {key: getattr(person, key) for key in vocab.ATTRIBUTE_KEYS}
+    data.update(external_id=person.external_id, notes=person.notes,
+                deleted=person.deleted_at is not None)
+    return data
+
+
+def _history(session: Session, person: Person, change: str, actor: Actor, reason: str = "") -> None:
+    session.add(PersonVersion(person_id=person.id, version=person.version, change=change,
+                              data=snapshot(person), changed_by=actor.username, reason=reason))
+
+
+def to_out(person: Person, photos: Iterable[Any] = ()) -> PersonOut:
+    return PersonOut(
+        id=person.id, external_id=person.external_id,
+        **{key: getattr(person, key) for key in vocab.ATTRIBUTE_KEYS},
+        age_band=vocab.age_band(person.age) if person.age is not None else None,
+        height_band=vocab.height_band(person.height_cm) if person.height_cm is not None else None,
+        notes=person.notes, version=person.version, created_at=person.created_at,
+        created_by=person.created_by, updated_at=person.updated_at, updated_by=person.updated_by,
+        deleted_at=person.deleted_at,
+        photos=[PhotoOut(id=p.id, content_type=p.content_type, width=p.width, height=p.height,
+                         size_bytes=p.size_bytes, url=f"/api/persons/{person.id}/photos/{p.id}")
+                for p in photos],
+    )
+
+
+def create(session: Session, data: PersonCreate, actor: Actor, *, audit: bool = True) -> Person:
+    if repository.by_external_id(session, data.external_id) is not None:
+        raise Conflict(f"external_id {data.external_id!r} already exists", {"field": "external_id"})
+    now = utcnow()
+    person = Person(external_id=data.external_id, notes=data.notes, created_at=now, updated_at=now,
+                    created_by=actor.username, updated_by=actor.username, **data.answers())
+    session.add(person)
+    session.flush()
+    _history(session, person, "create", actor)
+    versions.bump(session, versions.PERSONS)
+    if audit:
+        record(session, actor, "person.create", object_type="person", object_id=person.id,
+               detail={"external_id": person.external_id})
+    return person
+
+
+def get_active(session: Session, person_id: int, *, include_deleted: bool = False) -> Person:
+    person = repository.get(session, person_id)
+    if person is None or (person.deleted_at is not None and not include_deleted):
+        raise NotFound(f"no person record with id {person_id}")
+    return person
+
+
+def update(session: Session, person_id: int, data: PersonUpdate, actor: Actor) -> Person:
+    person = get_active(session, person_id)
+    sent = data.model_fields_set - {"reason"}
+    changes: dict[str, list[Any]] = {}
+    for key in sent:
+        value = getattr(data, key)
+        if key in REQUIRED_ON_RECORD and value is None:
+            raise InvalidInput(f"{key}: a record must keep a known {key}; send a value, not null",
+                               {"field": key})
+        if key == "notes" and value is None:
+            continue
+        if getattr(person, key) != value:
+            changes[key] = [getattr(person, key), value]
+            setattr(person, key, value)
+    if not changes:
+        return person
+    person.version += 1
+    person.updated_at = utcnow()
+    person.updated_by = actor.username
+    _history(session, person, "update", actor, data.reason)
+    versions.bump(session, versions.PERSONS)
+    record(session, actor, "person.update", object_type="person", object_id=person.id,
+           detail={"changes": changes, "reason": data.reason})
+    return person
+
+
+def delete(session: Session, person_id: int, actor: Actor, reason: str) -> Person:
+    person = get_active(session, person_id)
+    person.deleted_at = utcnow()
+    person.version += 1
+    person.updated_at = person.deleted_at
+    person.updated_by = actor.username
+    _history(session, person, "delete", actor, reason)
+    versions.bump(session, versions.PERSONS)
+    record(session, actor, "person.delete", object_type="person", object_id=person.id,
+           detail={"external_id": person.external_id, "reason": reason})
+    return person
+
+
+def restore(session: Session, person_id: int, actor: Actor, reason: str) -> Person:
+    person = get_active(session, person_id, include_deleted=True)
+    if person.deleted_at is None:
+        return person
+    person.deleted_at = None
+    person.version += 1
+    person.updated_at = utcnow()
+    person.updated_by = actor.username
+    _history(session, person, "restore", actor, reason)
+    versions.bump(session, versions.PERSONS)
+    record(session, actor, "person.restore", object_type="person", object_id=person.id,
+           detail={"reason": reason})
+    return person
+
+
+def validate_row(line: int, row_number: int, row: dict[str, str], columns: Iterable[str],
+                 required: Iterable[str]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """One CSV row -> normalised values, or every problem in it."""
+    values: dict[str, Any] = {}
+    errors: list[dict[str, Any]] = []
+    required = set(required)
+    for column in columns:
+        cell = row.get(column, "")
+        if column not in vocab.BY_KEY:
+            values[column] = cell
+            continue
+        try:
+            values[column] = vocab.normalize_value(column, cell)
+        except vocab.VocabularyError as error:
+            errors.append({"row": row_number, "line": line, "column": column, "value": cell,
+                           "message": str(error), "allowed": error.allowed})
+            continue
+        if values[column] is None and column in required:
+            errors.append({"row": row_number, "line": line, "column": column, "value": cell,
+                           "message": f"{column} is required on a record",
+                           "allowed": vocab.BY_KEY[column].domain_text()})
+    return values, errors
+
+
+def import_csv(session: Session, body: bytes, actor: Actor) -> int:
+    """All-or-nothing: any bad row refuses the whole file and lists every problem."""
+    settings = get_settings()
+    rows = parse_csv(body, required=vocab.CSV_COLUMNS, max_bytes=settings.max_csv_bytes,
+                     max_rows=settings.max_csv_rows)
+    errors: list[dict[str, Any]] = []
+    clean: list[dict[str, Any]] = []
+    seen: dict[str, int] = {}
+    for number, (line, row) in enumerate(rows, start=1):
+        values, row_errors = validate_row(line, number, row, vocab.CSV_COLUMNS, REQUIRED_ON_RECORD)
+        external_id = values.get("external_id", "")
+        if not re.fullmatch(EXTERNAL_ID_PATTERN, external_id or ""):
+            row_errors.append({"row": number, "line": line, "column": "external_id", "value": external_id,
+                               "message": "external_id: 1-64 characters, letters/digits first, then "
+                                          "letters, digits and . _ : / -", "allowed": "[A-Za-z0-9._:/-]"})
+        if external_id in seen:
+            row_errors.append({"row": number, "line": line, "column": "external_id", "value": external_id,
+                               "message": f"duplicate of row {seen[external_id]} in this file",
+                               "allowed": "unique external_id"})
+        else:
+            seen[external_id] = number
+        errors.extend(row_errors)
+        clean.append(values)
+    existing = repository.existing_external_ids(session, list(seen))
+    for external_id in sorted(existing):
+        number = seen[external_id]
+        errors.append({"row": number, "line": rows[number - 1][0], "column": "external_id",
+                       "value": external_id, "message": "a record with this external_id already exists",
+                       "allowed": "an external_id not yet in the database"})
+    if errors:
+        errors.sort(key=lambda e: (e["row"], e["column"] or ""))
+        raise CsvRejected(f"{len({e['row'] for e in errors})} row(s) have problems; nothing was imported.",
+                          errors)
+    now = utcnow()
+    persons = [Person(external_id=v["external_id"], notes="", created_at=now, updated_at=now,
+                      created_by=actor.username, updated_by=actor.username,
+                      **{key: v[key] for key in vocab.ATTRIBUTE_KEYS}) for v in clean]
+    session.add_all(persons)
+    session.flush()
+    session.add_all([PersonVersion(person_id=p.id, version=1, change="create", data=snapshot(p),
+                                   changed_by=actor.username, reason="CSV import") for p in persons])
+    versions.bump(session, versions.PERSONS)
+    record(session, actor, "person.import", object_type="person", object_id="",
+           detail={"created": len(persons), "bytes": len(body)})
+    return len(persons)
+
+
+def export_csv(session: Session, actor: Actor) -> Iterable[str]:
+    count = repository.count_active(session)
+    record(session, actor, "person.export", object_type="person", detail={"rows": count})
+    session.commit()  # the export is audited before any byte leaves
+    rows = ([p.external_id] + [getattr(p, key) for key in vocab.ATTRIBUTE_KEYS]
+            for p in repository.iter_active(session))
+    return write_csv(vocab.CSV_COLUMNS, rows)
+
+
+def add_photo(session: Session, person_id: int, data: bytes, actor: Actor) -> PersonPhoto:
+    person = get_active(session, person_id)
+    limit = get_settings().max_photo_bytes
+    if len(data) > limit:
+        raise PayloadTooLarge(f"photo: {len(data):,} bytes; the limit is {limit:,} bytes.", {"field": "photo"})
+    from app.common.images import sniff
+
+    info = sniff(data)
+    decode(data)  # refuses truncated/corrupt files before anything is stored
+    photo = PersonPhoto(person_id=person.id, content_type=info.content_type, data=data,
+                        sha256=hashlib.sha256(data).hexdigest(), width=info.width, height=info.height,
+                        size_bytes=len(data), created_by=actor.username)
+    session.add(photo)
+    session.flush()
+    record(session, actor, "person.photo_add", object_type="person", object_id=person.id,
+           detail={"photo_id": photo.id, "sha256": photo.sha256})
+    return photo

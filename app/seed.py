@@ -1,0 +1,74 @@
+"""Loads seed_data/ into an empty database: Table 3.3.12's 20 records, the synthetic population and its
+training views (made by app.simulator, see seed_data/README.md), and first accounts for a new install."""
+
+from __future__ import annotations
+
+import os
+import secrets
+from pathlib import Path
+
+from sqlalchemy import func, select
+
+from app.audit.service import Actor
+from app.auth.models import User
+from app.auth.service import create_user
+from app.config import get_settings
+from app.db import session_scope
+from app.persons import service as persons
+from app.persons.models import Person
+from app.views import service as views
+
+SYSTEM = Actor(None, "seed")
+FILES = ("thesis_table_3_3_12.csv", "synthetic_persons.csv")
+VIEW_FILES = ("synthetic_views.csv",)
+ACCOUNTS = (("admin", "admin"), ("analyst", "analyst"), ("officer", "officer"))
+
+
+def _initial_accounts(session, directory: Path) -> str:  # noqa: ANN001
+    """A fresh install gets one account per role with random passwords, written to var/ (mode 600)."""
+    if session.scalar(select(func.count(User.id))):
+        return "accounts exist: none created"
+    lines = []
+    for username, role in ACCOUNTS:
+        password = os.environ.get("EYEWITNESS_INITIAL_PASSWORD") or secrets.token_urlsafe(12)
+        create_user(session, username, password, role, full_name=f"Initial {role}", actor=SYSTEM)
+        lines.append(f"{username} / {password}  ({role})")
+    directory.mkdir(parents=True, exist_ok=True)
+    path = directory / "initial-credentials.txt"
+    path.write_text("First accounts of this install (change the passwords):\n" + "\n".join(lines) + "\n")
+    path.chmod(0o600)
+    return f"created accounts admin, analyst, officer; passwords in {path}"
+
+
+def seed(force: bool = False) -> str:
+    settings = get_settings()
+    directory = settings.seed_dir
+    report = []
+    with session_scope() as session:
+        report.append(_initial_accounts(session, settings.data_dir))
+        if session.scalar(select(func.count(Person.id))) and not force:
+            report.append("person records exist: seed data not loaded (use --force to add what is missing)")
+            return "\n".join(report)
+        for name in FILES:
+            path = directory / name
+            if not path.exists():
+                report.append(f"{name}: missing, skipped")
+                continue
+            created = persons.import_csv(session, _missing_only(session, path), SYSTEM)
+            report.append(f"{name}: {created} records")
+        for name in VIEW_FILES:
+            path = directory / name
+            if path.exists():
+                report.append(f"{name}: {views.import_csv(session, path.read_bytes(), SYSTEM)} training views")
+    return "\n".join(report)
+
+
+def _missing_only(session, path: Path) -> bytes:  # noqa: ANN001
+    """With --force, rows whose external_id already exists are left out (the rest still all-or-nothing)."""
+    lines = path.read_bytes().splitlines(keepends=True)
+    header, rows = lines[0], lines[1:]
+    ids = [row.split(b",", 1)[0].decode() for row in rows]
+    from app.persons.repository import existing_external_ids
+
+    existing = existing_external_ids(session, ids)
+    return header + b"".join(row for row, i in zip(rows, ids, strict=True) if i not in existing)

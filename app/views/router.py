@@ -1,0 +1,48 @@
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Request, Response
+
+from app.auth.deps import Analyst
+from app.common.attributes import Condition
+from app.common.bodies import CSV_BODY, read_csv
+from app.config import get_settings
+from app.db import SessionDep
+from app.errors import responses
+from app.views import service
+from app.views.schemas import ViewCreate, ViewImportResult, ViewOut, ViewPage
+
+router = APIRouter(prefix="/api/views", tags=["views"])
+
+
+@router.post("", response_model=ViewOut, status_code=201, operation_id="create_view", responses=responses())
+def create_view(session: SessionDep, principal: Analyst, body: ViewCreate) -> ViewOut:
+    """A witness's description of a known person (training data for the learned methods)."""
+    view, external_id = service.create(session, body, principal.actor)
+    return service.to_out(view, external_id)
+
+
+@router.post("/import", response_model=ViewImportResult, operation_id="import_views", openapi_extra=CSV_BODY,
+             responses=responses(413, 415))
+async def import_views(request: Request, session: SessionDep, principal: Analyst) -> ViewImportResult:
+    """CSV: person_external_id + the attribute columns (+ optional condition, witness); empty = unknown."""
+    body = await read_csv(request, get_settings().max_csv_bytes)
+    return ViewImportResult(created=service.import_csv(session, body, principal.actor))
+
+
+@router.get("", response_model=ViewPage, operation_id="list_views", responses=responses())
+def list_views(session: SessionDep, _: Analyst,
+               person_external_id: Annotated[str | None, Query(max_length=64)] = None,
+               condition: Condition | None = None,
+               offset: Annotated[int, Query(ge=0)] = 0,
+               limit: Annotated[int, Query(ge=1, le=500)] = 50) -> ViewPage:
+    rows, total = service.page(session, person_external_id=person_external_id, condition=condition,
+                               offset=offset, limit=limit)
+    return ViewPage(items=[service.to_out(v, e) for v, e in rows], total=total, offset=offset, limit=limit)
+
+
+@router.delete("/{view_id}", status_code=204, operation_id="delete_view", responses=responses(404))
+def delete_view(view_id: int, session: SessionDep, principal: Analyst) -> Response:
+    service.delete(session, view_id, principal.actor)
+    return Response(status_code=204)

@@ -1,0 +1,115 @@
+"""Training views of known persons: create one, import many (all-or-nothing), list, delete."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from sqlalchemy import func, select
+from sqlalchemy.orm import Session
+
+from app import vocabulary as vocab
+from app.audit.service import Actor, record
+from app.common import versions
+from app.common.csvio import CsvRejected, parse_csv
+from app.common.types import utcnow
+from app.config import get_settings
+from app.errors import InvalidInput, NotFound
+from app.persons import repository as persons
+from app.persons.models import Person
+from app.persons.service import validate_row
+from app.views.models import TrainingView
+from app.views.schemas import ViewCreate, ViewOut
+
+CONDITIONS = ("viewed", "forensic")
+VIEW_COLUMNS = ("person_external_id",) + vocab.ATTRIBUTE_KEYS
+OPTIONAL_COLUMNS = ("condition", "witness")
+
+
+def to_out(view: TrainingView, external_id: str) -> ViewOut:
+    return ViewOut(id=view.id, person_id=view.person_id, person_external_id=external_id,
+                   condition=view.condition, witness=view.witness,
+                   description={key: getattr(view, key) for key in vocab.ATTRIBUTE_KEYS},
+                   confidences=view.confidences or {}, created_at=view.created_at, created_by=view.created_by)
+
+
+def create(session: Session, data: ViewCreate, actor: Actor) -> tuple[TrainingView, str]:
+    person = persons.by_external_id(session, data.person_external_id)
+    if person is None or person.deleted_at is not None:
+        raise InvalidInput(f"person_external_id: no active record {data.person_external_id!r}",
+                           {"field": "person_external_id"})
+    view = TrainingView(person_id=person.id, condition=data.condition, witness=data.witness,
+                        confidences=data.confidences, created_by=actor.username, **data.description.answers())
+    session.add(view)
+    session.flush()
+    versions.bump(session, versions.VIEWS)
+    record(session, actor, "view.create", object_type="view", object_id=view.id,
+           detail={"person_id": person.id, "condition": data.condition})
+    return view, person.external_id
+
+
+def import_csv(session: Session, body: bytes, actor: Actor) -> int:
+    settings = get_settings()
+    rows = parse_csv(body, required=VIEW_COLUMNS, optional=OPTIONAL_COLUMNS,
+                     max_bytes=settings.max_csv_bytes, max_rows=settings.max_csv_rows)
+    known = persons.ids_by_external_id(session, sorted({row.get("person_external_id", "") for _, row in rows}))
+    errors: list[dict[str, Any]] = []
+    clean: list[dict[str, Any]] = []
+    for number, (line, row) in enumerate(rows, start=1):
+        values, row_errors = validate_row(line, number, row, VIEW_COLUMNS, required=())
+        external_id = values.get("person_external_id", "")
+        if external_id not in known:
+            row_errors.append({"row": number, "line": line, "column": "person_external_id",
+                               "value": external_id, "message": "no active person record with this external_id",
+                               "allowed": "an external_id of an existing record"})
+        condition = (row.get("condition") or "viewed").strip().lower()
+        if condition not in CONDITIONS:
+            row_errors.append({"row": number, "line": line, "column": "condition", "value": row.get("condition"),
+                               "message": f"condition must be one of {', '.join(CONDITIONS)}",
+                               "allowed": ", ".join(CONDITIONS)})
+        witness = row.get("witness", "")
+        if len(witness) > 100:
+            row_errors.append({"row": number, "line": line, "column": "witness", "value": witness[:20] + "...",
+                               "message": "witness: at most 100 characters", "allowed": "text up to 100 characters"})
+        errors.extend(row_errors)
+        values.update(condition=condition, witness=witness)
+        clean.append(values)
+    if errors:
+        raise CsvRejected(f"{len({e['row'] for e in errors})} row(s) have problems; nothing was imported.",
+                          errors)
+    now = utcnow()
+    session.add_all([TrainingView(person_id=known[v["person_external_id"]], condition=v["condition"],
+                                  witness=v["witness"], confidences={}, created_at=now, created_by=actor.username,
+                                  **{key: v[key] for key in vocab.ATTRIBUTE_KEYS}) for v in clean])
+    session.flush()
+    versions.bump(session, versions.VIEWS)
+    record(session, actor, "view.import", object_type="view", detail={"created": len(clean)})
+    return len(clean)
+
+
+def page(session: Session, *, person_external_id: str | None, condition: str | None, offset: int,
+         limit: int) -> tuple[list[tuple[TrainingView, str]], int]:
+    stmt = (select(TrainingView, Person.external_id).join(Person, Person.id == TrainingView.person_id)
+            .where(TrainingView.deleted_at.is_(None)))
+    if person_external_id:
+        stmt = stmt.where(Person.external_id == person_external_id)
+    if condition:
+        stmt = stmt.where(TrainingView.condition == condition)
+    total = session.scalar(select(func.count()).select_from(stmt.subquery())) or 0
+    rows = session.execute(stmt.order_by(TrainingView.id).offset(offset).limit(limit)).tuples().all()
+    return [(v, e) for v, e in rows], total
+
+
+def delete(session: Session, view_id: int, actor: Actor) -> None:
+    view = session.get(TrainingView, view_id)
+    if view is None or view.deleted_at is not None:
+        raise NotFound(f"no training view with id {view_id}")
+    view.deleted_at = utcnow()
+    versions.bump(session, versions.VIEWS)
+    record(session, actor, "view.delete", object_type="view", object_id=view_id)
+
+
+def active_views(session: Session) -> list[TrainingView]:
+    """Every live view whose person is live (what the learned methods train on)."""
+    stmt = (select(TrainingView).join(Person, Person.id == TrainingView.person_id)
+            .where(TrainingView.deleted_at.is_(None), Person.deleted_at.is_(None)).order_by(TrainingView.id))
+    return list(session.scalars(stmt))
