@@ -1,0 +1,503 @@
+"""Information systems: indiscernibility, approximations, discernibility, reducts and core.
+
+Thesis section 3.3.3.4, steps 1-2 (Tables 3.3.14-3.3.21, eqs. 3.9-3.18). An information system is an
+``(n, m)`` integer array ``X`` of small non-negative codes, one row per object, one column per attribute;
+``UNKNOWN`` (-1) is a missing answer. Attribute subsets are sequences of column indices; internally
+they are bitmasks (bit ``a`` = column ``a``), so at most 64 attributes.
+
+How unknowns are treated here:
+- Partitions (elementary sets, approximations, positive region, classification accuracy) compare
+  codes as they are: ``UNKNOWN`` is a value of its own ("missing as a special value"), so the
+  partition is a true equivalence relation and eqs. 3.9-3.12 hold as written.
+- Discernibility clauses take ``unknown_discerns``: True (default) keeps the same reading; False makes an
+  attribute discern two objects only when both answers are known and differ (the incomplete-table
+  reading of Kryszkiewicz), which the classifier uses so that a missing answer never becomes a reason
+  to keep an attribute.
+
+Reducts are minimal hitting sets of the discernibility clauses. The exact search enumerates every
+subset of the candidate attributes as a bitmask (up to ``EXACT_LIMIT`` = 20 attributes): the weight of
+clauses each subset misses is a subset-sum (zeta) transform of the clause histogram, O(m 2^m), so the
+cost does not grow with the number of object pairs. Beyond that, a greedy Johnson search (started
+from several attributes, each result pruned to a minimal reduct) is used, and ``method`` says so.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal, Sequence
+
+import numpy as np
+
+UNKNOWN = -1
+EXACT_LIMIT = 20
+MAX_ATTRIBUTES = 64
+MAX_CODE = 2**31 - 1
+GREEDY_STARTS = 8
+_BLOCK_PAIRS = 1 << 21  # pair cells computed per block in the discernibility loops (memory bound)
+
+Method = Literal["exact", "greedy"]
+
+
+# --------------------------------------------------------------------------------------------------
+# Tables and subsets
+
+
+def as_table(X: np.ndarray | Sequence[Sequence[int]]) -> np.ndarray:
+    """Validate an information system and return it as an int64 array (n, m)."""
+    table = np.asarray(X)
+    if table.ndim != 2:
+        raise ValueError(f"an information system is a 2-D array (objects x attributes), got shape {table.shape}")
+    if table.size and not np.issubdtype(table.dtype, np.integer):
+        if not np.all(np.isfinite(table)) or not np.all(table == np.round(table)):
+            raise ValueError("attribute values must be integer codes (use -1 for unknown)")
+    table = table.astype(np.int64, copy=False)
+    if table.size and (table.min() < UNKNOWN or table.max() > MAX_CODE):
+        raise ValueError(f"attribute codes must lie in 0..{MAX_CODE}, or -1 for unknown")
+    if table.shape[1] > MAX_ATTRIBUTES:
+        raise ValueError(f"at most {MAX_ATTRIBUTES} attributes are supported, got {table.shape[1]}")
+    return table
+
+
+def columns(n_attributes: int, attributes: Sequence[int] | None) -> np.ndarray:
+    """Sorted unique column indices of a subset (None = every attribute)."""
+    if attributes is None:
+        return np.arange(n_attributes)
+    cols = np.unique(np.asarray(list(attributes), dtype=np.int64))
+    if cols.size and (cols[0] < 0 or cols[-1] >= n_attributes):
+        raise ValueError(f"attribute indices must lie in 0..{n_attributes - 1}, got {list(attributes)}")
+    return cols
+
+
+def to_mask(attributes: Sequence[int]) -> int:
+    mask = 0
+    for a in attributes:
+        mask |= 1 << int(a)
+    return mask
+
+
+def from_mask(mask: int) -> tuple[int, ...]:
+    out = []
+    a = 0
+    while mask:
+        if mask & 1:
+            out.append(a)
+        mask >>= 1
+        a += 1
+    return tuple(out)
+
+
+def _popcount(masks: np.ndarray) -> np.ndarray:
+    masks = masks.astype(np.uint64)
+    count = np.zeros(masks.shape, dtype=np.int64)
+    for shift in range(0, 64, 8):
+        count += _BYTE_POPCOUNT[((masks >> np.uint64(shift)) & np.uint64(0xFF)).astype(np.intp)]
+    return count
+
+
+_BYTE_POPCOUNT = np.array([bin(i).count("1") for i in range(256)], dtype=np.int64)
+
+
+# --------------------------------------------------------------------------------------------------
+# Indiscernibility
+
+
+def encode_rows(X: np.ndarray, attributes: Sequence[int] | None = None) -> np.ndarray:
+    """Label every object by its values on ``attributes``: equal rows get equal labels 0..k-1.
+
+    Rows are packed into one int64 key per object (mixed radix, re-compacted before it could
+    overflow) and labelled with ``np.unique``; UNKNOWN is a value of its own.
+    """
+    table = as_table(X)
+    n = table.shape[0]
+    cols = columns(table.shape[1], attributes)
+    key = np.zeros(n, dtype=np.int64)
+    span = 1
+    for a in cols:
+        values = table[:, a] + 1  # UNKNOWN -> 0
+        radix = int(values.max()) + 1 if n else 1
+        if span * radix >= 2**62:
+            key = np.unique(key, return_inverse=True)[1].reshape(-1)
+            span = int(key.max()) + 1 if n else 1
+        key = key * radix + values
+        span *= radix
+    return np.unique(key, return_inverse=True)[1].reshape(-1).astype(np.int64)
+
+
+def _blocks(labels: np.ndarray) -> list[np.ndarray]:
+    """Objects of each label, each block in object order, blocks ordered by their first object."""
+    if labels.size == 0:
+        return []
+    order = np.argsort(labels, kind="stable")
+    cuts = np.flatnonzero(np.diff(labels[order])) + 1
+    blocks = np.split(order, cuts)
+    blocks.sort(key=lambda b: int(b[0]))
+    return blocks
+
+
+def elementary_sets(X: np.ndarray, attributes: Sequence[int] | None = None) -> list[np.ndarray]:
+    """U/IND(B): the elementary sets over ``attributes`` (Tables 3.3.15, 3.3.16), by first object."""
+    return _blocks(encode_rows(X, attributes))
+
+
+def _membership(n: int, objects: Sequence[int] | np.ndarray) -> np.ndarray:
+    inside = np.zeros(n, dtype=bool)
+    idx = np.asarray(objects, dtype=np.int64).reshape(-1)
+    if idx.size and (idx.min() < 0 or idx.max() >= n):
+        raise ValueError(f"object indices must lie in 0..{n - 1}")
+    inside[idx] = True
+    return inside
+
+
+@dataclass(frozen=True)
+class Approximation:
+    """Rough approximation of one object set O over an attribute subset B."""
+
+    lower: np.ndarray  # eq. 3.9: objects whose elementary set lies inside O
+    upper: np.ndarray  # eq. 3.10: objects whose elementary set meets O
+    boundary: np.ndarray  # BN_B(O) = upper - lower
+    accuracy: float  # eq. 3.12: |lower| / |upper| (1.0 for the empty set, Pawlak's convention)
+
+
+def _approximate(labels: np.ndarray, inside: np.ndarray) -> Approximation:
+    size = np.bincount(labels)
+    hits = np.bincount(labels, weights=inside, minlength=size.size)
+    lower = np.flatnonzero((hits == size)[labels])
+    upper = np.flatnonzero((hits > 0)[labels])
+    accuracy = lower.size / upper.size if upper.size else 1.0
+    return Approximation(lower, upper, np.setdiff1d(upper, lower), accuracy)
+
+
+def approximate(X: np.ndarray, objects: Sequence[int] | np.ndarray,
+                attributes: Sequence[int] | None = None) -> Approximation:
+    """Lower, upper and boundary approximation of an object set and its accuracy (eqs. 3.9-3.12)."""
+    table = as_table(X)
+    labels = encode_rows(table, attributes)
+    if table.shape[0] == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return Approximation(empty, empty, empty, 1.0)
+    return _approximate(labels, _membership(table.shape[0], objects))
+
+
+def _decision_codes(y: np.ndarray | Sequence, n: int) -> tuple[np.ndarray, np.ndarray]:
+    labels = np.asarray(y)
+    if labels.shape != (n,):
+        raise ValueError(f"the decision must hold one value per object ({n}), got shape {labels.shape}")
+    classes, codes = np.unique(labels, return_inverse=True)
+    return classes, codes.reshape(-1).astype(np.int64)
+
+
+def _purity(labels: np.ndarray, codes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per block: is its decision unique, and that decision (-1 where mixed)."""
+    k = int(labels.max()) + 1 if labels.size else 0
+    width = int(codes.max()) + 1 if codes.size else 1
+    pure = np.bincount(np.unique(labels * width + codes) // width, minlength=k) == 1
+    decision = np.full(k, -1, dtype=np.int64)
+    decision[labels[pure[labels]]] = codes[pure[labels]]
+    return pure, decision
+
+
+def positive_region(X: np.ndarray, y: np.ndarray | Sequence,
+                    attributes: Sequence[int] | None = None) -> np.ndarray:
+    """POS_B(d): objects whose elementary set over B carries a single decision."""
+    table = as_table(X)
+    _, codes = _decision_codes(y, table.shape[0])
+    labels = encode_rows(table, attributes)
+    if labels.size == 0:
+        return np.zeros(0, dtype=np.int64)
+    pure, _ = _purity(labels, codes)
+    return np.flatnonzero(pure[labels])
+
+
+@dataclass(frozen=True)
+class ClassApproximation:
+    """One row of Table 3.3.20: a decision class and its approximation over B."""
+
+    decision: object
+    objects: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    accuracy: float
+
+
+def class_approximations(X: np.ndarray, y: np.ndarray | Sequence,
+                         attributes: Sequence[int] | None = None) -> list[ClassApproximation]:
+    """Per decision class: lower/upper approximation and accuracy over B (Tables 3.3.20, 3.3.21)."""
+    table = as_table(X)
+    classes, codes = _decision_codes(y, table.shape[0])
+    labels = encode_rows(table, attributes)
+    out = []
+    for c, label in enumerate(classes):
+        inside = codes == c
+        approx = _approximate(labels, inside)
+        out.append(ClassApproximation(label.item() if hasattr(label, "item") else label,
+                                      np.flatnonzero(inside), approx.lower, approx.upper, approx.accuracy))
+    return out
+
+
+def classification_accuracy(X: np.ndarray, y: np.ndarray | Sequence,
+                            attributes: Sequence[int] | None = None) -> float:
+    """Accuracy of the whole classification over B: sum |lower| / sum |upper| over the classes.
+
+    One figure per reduct, as the "Classification (%)" column of Table 3.3.24 (1.0 when every class
+    is exactly definable over B). Sum |lower| is |POS_B(d)|; an elementary set with k decisions lies
+    in the upper approximation of k classes.
+    """
+    table = as_table(X)
+    _, codes = _decision_codes(y, table.shape[0])
+    labels = encode_rows(table, attributes)
+    if labels.size == 0:
+        return 1.0
+    size = np.bincount(labels)
+    width = int(codes.max()) + 1
+    decisions = np.bincount(np.unique(labels * width + codes) // width, minlength=size.size)
+    return float(size[decisions == 1].sum() / (size * decisions).sum())
+
+
+def classification_quality(X: np.ndarray, y: np.ndarray | Sequence,
+                           attributes: Sequence[int] | None = None) -> float:
+    """|POS_B(d)| / |U|: the share of objects classified with certainty over B."""
+    table = as_table(X)
+    return positive_region(table, y, attributes).size / table.shape[0] if table.shape[0] else 1.0
+
+
+# --------------------------------------------------------------------------------------------------
+# Discernibility
+
+
+def _pair_masks(left: np.ndarray, right: np.ndarray, cols: np.ndarray, unknown_discerns: bool) -> np.ndarray:
+    """Attribute bitmask of every (left row, right row) pair: the attributes on which they differ."""
+    masks = np.zeros((left.shape[0], right.shape[0]), dtype=np.uint64)
+    for a in cols:
+        lv = left[:, a][:, None]
+        rv = right[:, a][None, :]
+        differ = lv != rv
+        if not unknown_discerns:
+            differ &= (lv != UNKNOWN) & (rv != UNKNOWN)
+        masks |= differ.astype(np.uint64) << np.uint64(a)
+    return masks
+
+
+@dataclass(frozen=True)
+class DiscernibilityMatrix:
+    """Table 3.3.18: for each pair of elementary sets, the attributes that discern them."""
+
+    sets: list[np.ndarray]  # elementary sets over the attributes, ordered by first object
+    masks: np.ndarray  # (k, k) uint64, symmetric, zero diagonal
+
+    def cell(self, i: int, j: int) -> tuple[int, ...]:
+        return from_mask(int(self.masks[i, j]))
+
+
+def discernibility_matrix(X: np.ndarray, attributes: Sequence[int] | None = None, *,
+                          unknown_discerns: bool = True) -> DiscernibilityMatrix:
+    table = as_table(X)
+    cols = columns(table.shape[1], attributes)
+    sets = elementary_sets(table, cols)
+    reps = table[[int(s[0]) for s in sets]] if sets else table[:0]
+    return DiscernibilityMatrix(sets, _pair_masks(reps, reps, cols, unknown_discerns))
+
+
+def discernibility_clauses(X: np.ndarray, y: np.ndarray | Sequence | None = None,
+                           attributes: Sequence[int] | None = None, *,
+                           unknown_discerns: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """The non-empty clauses of the discernibility function, with multiplicities.
+
+    Without ``y``: one clause per pair of different elementary sets (IND-preserving reducts).
+    With ``y``: one clause per pair of elementary sets of which at least one is in POS_A(d) and whose
+    decisions differ (decision-relative reducts: exactly the subsets that keep POS_A(d)).
+    Returns the distinct clause masks (uint64, sorted) and, per clause, the number of object pairs
+    it stands for (|X_i| |X_j| summed over the pairs of elementary sets).
+    """
+    table = as_table(X)
+    cols = columns(table.shape[1], attributes)
+    labels = encode_rows(table, cols)
+    if labels.size == 0:
+        return np.zeros(0, dtype=np.uint64), np.zeros(0, dtype=np.int64)
+    k = int(labels.max()) + 1
+    first = np.full(k, table.shape[0], dtype=np.int64)
+    np.minimum.at(first, labels, np.arange(table.shape[0]))
+    reps = table[first]
+    size = np.bincount(labels, minlength=k).astype(np.int64)
+    if y is not None:
+        _, codes = _decision_codes(y, table.shape[0])
+        pure, decision = _purity(labels, codes)
+    found_masks: list[np.ndarray] = []
+    found_weights: list[np.ndarray] = []
+    step = max(1, _BLOCK_PAIRS // max(k, 1))
+    for start in range(0, k, step):
+        rows = np.arange(start, min(k, start + step))
+        masks = _pair_masks(reps[rows], reps, cols, unknown_discerns)
+        keep = np.arange(k)[None, :] > rows[:, None]  # each unordered pair once
+        if y is not None:
+            keep &= (pure[rows][:, None] | pure[None, :]) & (decision[rows][:, None] != decision[None, :])
+        keep &= masks != 0
+        found_masks.append(masks[keep])
+        found_weights.append((size[rows][:, None] * size[None, :])[keep])
+    all_masks = np.concatenate(found_masks) if found_masks else np.zeros(0, dtype=np.uint64)
+    all_weights = np.concatenate(found_weights) if found_weights else np.zeros(0, dtype=np.int64)
+    distinct, inverse = np.unique(all_masks, return_inverse=True)
+    weights = np.bincount(inverse.reshape(-1), weights=all_weights, minlength=distinct.size)
+    return distinct.astype(np.uint64), weights.astype(np.int64)
+
+
+def absorb(masks: np.ndarray | Sequence[int]) -> np.ndarray:
+    """Absorption law on a CNF: drop every clause that contains another one (x(x+y) = x).
+
+    Returns the minimal clauses, sorted by size then mask.
+    """
+    clauses = np.unique(np.asarray(masks, dtype=np.uint64))
+    clauses = clauses[clauses != 0]
+    clauses = clauses[np.lexsort((clauses, _popcount(clauses)))]
+    kept: list[np.uint64] = []
+    while clauses.size:
+        c = clauses[0]
+        kept.append(c)
+        clauses = clauses[1:]
+        clauses = clauses[(clauses & c) != c]
+    return np.array(kept, dtype=np.uint64)
+
+
+def discernibility_function(X: np.ndarray, y: np.ndarray | Sequence | None = None,
+                            attributes: Sequence[int] | None = None, *,
+                            unknown_discerns: bool = True) -> list[tuple[int, ...]]:
+    """f(A) of eq. 3.17 as a reduced CNF: each clause a tuple of attributes (their disjunction)."""
+    masks, _ = discernibility_clauses(X, y, attributes, unknown_discerns=unknown_discerns)
+    return [from_mask(int(c)) for c in absorb(masks)]
+
+
+# --------------------------------------------------------------------------------------------------
+# Reducts
+
+
+@dataclass(frozen=True)
+class ReductResult:
+    reducts: tuple[tuple[int, ...], ...]  # minimal subsets, by size then attribute order (as tuples)
+    core: tuple[int, ...]  # attributes in every reduct
+    method: Method  # "exact" (all reducts) or "greedy" (some reducts, each minimal)
+    clauses: tuple[tuple[int, ...], ...]  # the absorbed discernibility function
+    hitting_fraction: float = 1.0
+    truncated: bool = False  # more reducts exist than ``max_reducts`` allowed
+
+
+def _compress(masks: np.ndarray, cols: np.ndarray) -> np.ndarray:
+    """Re-index clause bits from table columns to positions 0..len(cols)-1."""
+    out = np.zeros(masks.shape, dtype=np.int64)
+    for p, a in enumerate(cols):
+        out |= (((masks >> np.uint64(a)) & np.uint64(1)).astype(np.int64)) << p
+    return out
+
+
+def _expand(position_mask: int, cols: np.ndarray) -> tuple[int, ...]:
+    return tuple(int(cols[p]) for p in from_mask(position_mask))
+
+
+def _required_weight(total: int, fraction: float) -> int:
+    return int(np.ceil(total * fraction - 1e-9))
+
+
+def _exact_hitting_sets(compact: np.ndarray, weights: np.ndarray, n_bits: int, fraction: float) -> np.ndarray:
+    """All minimal subsets (as position masks) hitting clauses of at least ``fraction`` of the weight."""
+    size = 1 << n_bits
+    hist = np.bincount(compact, weights=weights, minlength=size).astype(np.int64)
+    # Subset-sum (zeta) transform: zeta[T] = weight of the clauses inside T.
+    zeta = hist
+    for b in range(n_bits):
+        view = zeta.reshape(-1, 2, 1 << b)
+        view[:, 1, :] += view[:, 0, :]
+    missed = zeta[::-1]  # weight of clauses inside the complement of S = clauses S does not hit
+    total = int(weights.sum())
+    ok = (total - missed) >= _required_weight(total, fraction)
+    subsets = np.arange(size, dtype=np.int64)
+    minimal = ok.copy()
+    for b in range(n_bits):
+        bit = np.int64(1 << b)
+        has = (subsets & bit) != 0
+        minimal &= ~(has & ok[subsets ^ bit])  # monotone: checking the subsets one bit smaller suffices
+    return np.flatnonzero(minimal)
+
+
+def _greedy_hitting_sets(compact: np.ndarray, weights: np.ndarray, n_bits: int, fraction: float) -> list[int]:
+    """Johnson's heuristic from several starts; each result pruned to a minimal hitting set."""
+    total = int(weights.sum())
+    need = _required_weight(total, fraction)
+    bits = ((compact[:, None] >> np.arange(n_bits)[None, :]) & 1).astype(bool)  # (clauses, attributes)
+    w = weights.astype(np.float64)
+
+    def covered(chosen: list[int]) -> int:
+        if not chosen:
+            return 0
+        return int(weights[bits[:, chosen].any(axis=1)].sum())
+
+    by_weight = np.argsort(-(w @ bits), kind="stable")
+    starts: list[int | None] = [None] + [int(a) for a in by_weight[:GREEDY_STARTS]]
+    found: set[int] = set()
+    for start in starts:
+        chosen = [] if start is None else [start]
+        hit = bits[:, chosen].any(axis=1) if chosen else np.zeros(len(compact), dtype=bool)
+        while int(weights[hit].sum()) < need:
+            gain = w[~hit] @ bits[~hit]
+            gain[chosen] = -1
+            best = int(np.argmax(gain))  # ties: lowest attribute
+            if gain[best] <= 0:
+                break
+            chosen.append(best)
+            hit |= bits[:, best]
+        for a in reversed(list(chosen)):  # prune: keep the result a minimal hitting set
+            rest = [b for b in chosen if b != a]
+            if covered(rest) >= need:
+                chosen = rest
+        found.add(to_mask(chosen))
+    return list(found)
+
+
+def _reducts_from_clauses(masks: np.ndarray, weights: np.ndarray, cols: np.ndarray, *,
+                          exact_limit: int, hitting_fraction: float, max_reducts: int | None) -> ReductResult:
+    if not 0.0 < hitting_fraction <= 1.0:
+        raise ValueError(f"hitting_fraction must lie in (0, 1], got {hitting_fraction}")
+    absorbed = absorb(masks)
+    clauses = tuple(from_mask(int(c)) for c in absorbed)
+    if hitting_fraction == 1.0:
+        # Lossless: a set hits every clause iff it hits every absorbed clause.
+        masks, weights = absorbed, np.ones(absorbed.size, dtype=np.int64)
+    compact = _compress(masks, cols)
+    method: Method = "exact" if len(cols) <= exact_limit else "greedy"
+    if method == "exact":
+        found = [int(m) for m in _exact_hitting_sets(compact, weights, len(cols), hitting_fraction)]
+    else:
+        found = _greedy_hitting_sets(compact, weights, len(cols), hitting_fraction)
+    found.sort(key=lambda m: (bin(m).count("1"), from_mask(m)))
+    truncated = max_reducts is not None and len(found) > max_reducts
+    if truncated:
+        found = found[:max_reducts]
+    reducts = tuple(_expand(m, cols) for m in found)
+    if hitting_fraction == 1.0:
+        core = tuple(sorted(c[0] for c in clauses if len(c) == 1))  # singleton clauses = every reduct's share
+    else:
+        core = tuple(sorted(set.intersection(*(set(r) for r in reducts)))) if reducts else ()
+    return ReductResult(reducts, core, method, clauses, hitting_fraction, truncated)
+
+
+def reducts(X: np.ndarray, attributes: Sequence[int] | None = None, *, exact_limit: int = EXACT_LIMIT,
+            unknown_discerns: bool = True, hitting_fraction: float = 1.0,
+            max_reducts: int | None = None) -> ReductResult:
+    """Minimal attribute subsets that keep the partition U/IND(A) (Table 3.3.17, eqs. 3.13-3.18).
+
+    ``hitting_fraction`` < 1 gives approximate reducts (minimal subsets that still discern that share
+    of the discernible object pairs), which may then be filtered by classification accuracy.
+    """
+    table = as_table(X)
+    cols = columns(table.shape[1], attributes)
+    masks, weights = discernibility_clauses(table, None, cols, unknown_discerns=unknown_discerns)
+    return _reducts_from_clauses(masks, weights, cols, exact_limit=exact_limit,
+                                 hitting_fraction=hitting_fraction, max_reducts=max_reducts)
+
+
+def decision_reducts(X: np.ndarray, y: np.ndarray | Sequence, attributes: Sequence[int] | None = None, *,
+                     exact_limit: int = EXACT_LIMIT, unknown_discerns: bool = True,
+                     hitting_fraction: float = 1.0, max_reducts: int | None = None) -> ReductResult:
+    """Minimal attribute subsets that keep the positive region POS_A(d) (decision-relative reducts)."""
+    table = as_table(X)
+    cols = columns(table.shape[1], attributes)
+    masks, weights = discernibility_clauses(table, y, cols, unknown_discerns=unknown_discerns)
+    return _reducts_from_clauses(masks, weights, cols, exact_limit=exact_limit,
+                                 hitting_fraction=hitting_fraction, max_reducts=max_reducts)

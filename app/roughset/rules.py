@@ -1,0 +1,304 @@
+"""Decision rules over a reduct and their measures (thesis section 3.3.3.4, steps 3-4).
+
+A rule is ``{attribute: value, ...} => decision``. For a rule with condition set C and decision D
+(thesis, "Rules Verification/Validation"):
+    support   = |C(o) ∩ D(o)|            objects matching the conditions and having the decision
+    strength  = support / |U|
+    certainty = support / |C(o)|          |C(o)| = objects matching the conditions
+    coverage  = support / |D(o)|          |D(o)| = objects having the decision (class size)
+
+Minimal rules are the thesis's boolean simplification of Table 3.3.22 done exactly: for each object x
+and reduct R, the minimal subsets S of R such that the objects agreeing with x on S have x's decision
+(value reducts). Here this is generalised by ``certainty_threshold``: S qualifies when the certainty of
+"x's values on S => x's decision" reaches the threshold and no smaller subset of S qualifies; at 1.0
+(the default) that is exactly the value reduct. Every subset of R is evaluated once as a partition
+(``np.unique`` on packed rows, built from its parent subset), so a rule library costs O(2^|R| n log n).
+Above ``max_minimal_attributes`` attributes, one rule per elementary set of R is made instead.
+
+Unknown answers (-1) in the training rows: a rule never has a condition "attribute = unknown"; an
+object that has no answer for an attribute of S makes no rule over S and does not count in |C(o)| of
+any rule over S (it cannot be shown to match), exactly as a test vector is matched later. It still
+counts in |U| and |D(o)|.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Literal, Sequence
+
+import numpy as np
+
+from app.roughset.engine import UNKNOWN, as_table, columns, from_mask, to_mask
+
+DONT_CARE = -2  # code in a rule's condition row for an attribute the rule does not test
+MAX_MINIMAL_ATTRIBUTES = 12
+
+RuleKind = Literal["minimal", "elementary"]
+
+
+@dataclass(frozen=True)
+class RuleSet:
+    """Rules as arrays: one row of required codes per rule, so matching is one numpy expression."""
+
+    conditions: np.ndarray  # (r, m) int64 required code per attribute, DONT_CARE where untested
+    decision: np.ndarray  # (r,) index into ``classes``
+    support: np.ndarray  # (r,) |C(o) ∩ D(o)|
+    matches: np.ndarray  # (r,) |C(o)|
+    class_size: np.ndarray  # (r,) |D(o)|
+    n_objects: int  # |U|
+    classes: np.ndarray  # decision labels
+    kind: RuleKind = "minimal"
+    extra: dict = field(default_factory=dict, compare=False)
+
+    def __len__(self) -> int:
+        return int(self.decision.size)
+
+    @property
+    def strength(self) -> np.ndarray:
+        return self.support / self.n_objects if self.n_objects else np.zeros(len(self))
+
+    @property
+    def certainty(self) -> np.ndarray:
+        return self.support / np.maximum(self.matches, 1)
+
+    @property
+    def coverage(self) -> np.ndarray:
+        return self.support / np.maximum(self.class_size, 1)
+
+    @property
+    def lengths(self) -> np.ndarray:
+        return (self.conditions != DONT_CARE).sum(axis=1)
+
+    def subset(self, index: np.ndarray) -> "RuleSet":
+        return RuleSet(self.conditions[index], self.decision[index], self.support[index],
+                       self.matches[index], self.class_size[index], self.n_objects, self.classes, self.kind)
+
+    def filter(self, certainty_threshold: float = 0.0, coverage_threshold: float = 0.0) -> "RuleSet":
+        """Keep the rules whose certainty and coverage reach the thresholds (Figure 3.3.19 filter)."""
+        keep = (self.certainty >= certainty_threshold - 1e-12) & (self.coverage >= coverage_threshold - 1e-12)
+        return self.subset(np.flatnonzero(keep))
+
+    def fires(self, x: np.ndarray) -> np.ndarray:
+        """Which rules a vector satisfies; a condition on an unknown answer is not satisfied."""
+        x = np.asarray(x, dtype=np.int64)
+        return ((self.conditions == np.where(x == UNKNOWN, -3, x)) | (self.conditions == DONT_CARE)).all(axis=1)
+
+    def as_dicts(self, attribute_names: Sequence[str] | None = None,
+                 decode_value: Callable[[int, int], object] | None = None,
+                 decode_decision: Callable[[object], object] | None = None) -> list[dict]:
+        """Rules as plain dicts: conditions {name: value}, decision and the four measures."""
+        m = self.conditions.shape[1]
+        names = list(attribute_names) if attribute_names is not None else [f"a{i + 1}" for i in range(m)]
+        strength, certainty, coverage = self.strength, self.certainty, self.coverage
+        out = []
+        for i in range(len(self)):
+            conds = {}
+            for a in np.flatnonzero(self.conditions[i] != DONT_CARE):
+                code = int(self.conditions[i, a])
+                conds[names[a]] = decode_value(int(a), code) if decode_value else code
+            label = self.classes[self.decision[i]]
+            label = label.item() if hasattr(label, "item") else label
+            out.append({
+                "conditions": conds,
+                "decision": decode_decision(label) if decode_decision else label,
+                "support": int(self.support[i]),
+                "strength": float(strength[i]),
+                "certainty": float(certainty[i]),
+                "coverage": float(coverage[i]),
+            })
+        return out
+
+
+def empty_ruleset(n_attributes: int, n_objects: int, classes: np.ndarray, kind: RuleKind = "minimal") -> RuleSet:
+    z = np.zeros(0, dtype=np.int64)
+    return RuleSet(np.zeros((0, n_attributes), dtype=np.int64), z, z, z, z, n_objects, classes, kind)
+
+
+def concat(rulesets: Sequence[RuleSet]) -> RuleSet:
+    first = rulesets[0]
+    return RuleSet(np.concatenate([r.conditions for r in rulesets]), np.concatenate([r.decision for r in rulesets]),
+                   np.concatenate([r.support for r in rulesets]), np.concatenate([r.matches for r in rulesets]),
+                   np.concatenate([r.class_size for r in rulesets]), first.n_objects, first.classes, first.kind)
+
+
+@dataclass
+class _Stats:
+    group: np.ndarray  # (n,) elementary-set label over the subset, -1 where an answer is unknown
+    matches: np.ndarray  # (n,) |C(o)| of the rule "x's values on S => ..." (0 where unknown)
+    support: np.ndarray  # (n,) objects of that set with x's decision
+    admissible: np.ndarray | None = None
+    smaller_admissible: np.ndarray | None = None
+    block: "RuleSet | None" = None
+
+
+class RuleInducer:
+    """Rule libraries over reducts of one decision table; subset partitions are shared between reducts."""
+
+    def __init__(self, X: np.ndarray, y: np.ndarray | Sequence, *, certainty_threshold: float = 1.0,
+                 max_minimal_attributes: int = MAX_MINIMAL_ATTRIBUTES):
+        if not 0.0 < certainty_threshold <= 1.0:
+            raise ValueError(f"certainty_threshold must lie in (0, 1], got {certainty_threshold}")
+        self.X = as_table(X)
+        n = self.X.shape[0]
+        labels = np.asarray(y)
+        if labels.shape != (n,):
+            raise ValueError(f"the decision must hold one value per object ({n}), got shape {labels.shape}")
+        self.classes, codes = np.unique(labels, return_inverse=True)
+        self.y = codes.reshape(-1).astype(np.int64)
+        self.n_classes = int(self.classes.size)
+        self.class_size = np.bincount(self.y, minlength=self.n_classes).astype(np.int64)
+        self.certainty_threshold = certainty_threshold
+        self.max_minimal_attributes = max_minimal_attributes
+        self._stats: dict[int, _Stats] = {}
+
+    # --- partitions of subsets -------------------------------------------------------------------
+
+    def stats(self, mask: int) -> _Stats:
+        cached = self._stats.get(mask)
+        if cached is not None:
+            return cached
+        n = self.X.shape[0]
+        top = mask.bit_length() - 1
+        values = self.X[:, top]
+        parent = mask & ~(1 << top)
+        if parent:
+            pg = self.stats(parent).group
+            known = (pg >= 0) & (values != UNKNOWN)
+            key = pg * (int(values.max()) + 1) + values  # parent label x this column: the finer partition
+        else:
+            known = values != UNKNOWN
+            key = values
+        group = np.full(n, -1, dtype=np.int64)
+        matches = np.zeros(n, dtype=np.int64)
+        support = np.zeros(n, dtype=np.int64)
+        if known.any():
+            g, counts = np.unique(key[known], return_inverse=True, return_counts=True)[1:]
+            g = g.reshape(-1)
+            group[known] = g
+            matches[known] = counts[g]
+            _, inv, cnt = np.unique(g * self.n_classes + self.y[known], return_inverse=True, return_counts=True)
+            support[known] = cnt[inv.reshape(-1)]
+        stats = _Stats(group, matches, support)
+        self._stats[mask] = stats
+        return stats
+
+    def admissible(self, mask: int) -> np.ndarray:
+        """Objects for which "values on S => own decision" reaches the certainty threshold."""
+        s = self.stats(mask)
+        if s.admissible is None:
+            s.admissible = (s.group >= 0) & (s.support >= self.certainty_threshold * s.matches - 1e-9)
+        return s.admissible
+
+    def smaller_admissible(self, mask: int) -> np.ndarray:
+        """Objects for which some non-empty proper subset of S is already admissible."""
+        s = self.stats(mask)
+        if s.smaller_admissible is None:
+            out = np.zeros(self.X.shape[0], dtype=bool)
+            for a in from_mask(mask):
+                sub = mask & ~(1 << a)
+                if sub:
+                    out |= self.admissible(sub) | self.smaller_admissible(sub)
+            s.smaller_admissible = out
+        return s.smaller_admissible
+
+    # --- rules -----------------------------------------------------------------------------------
+
+    def _rules_for(self, mask: int, objects: np.ndarray) -> RuleSet:
+        """One rule per distinct (elementary set over S, decision) among ``objects``."""
+        s = self.stats(mask)
+        objects = objects[s.group[objects] >= 0]
+        cols = np.array(from_mask(mask), dtype=np.int64)
+        if objects.size == 0:
+            return empty_ruleset(self.X.shape[1], self.X.shape[0], self.classes)
+        key = s.group[objects] * self.n_classes + self.y[objects]
+        _, first = np.unique(key, return_index=True)
+        reps = objects[first]
+        conditions = np.full((reps.size, self.X.shape[1]), DONT_CARE, dtype=np.int64)
+        conditions[:, cols] = self.X[reps][:, cols]
+        return RuleSet(conditions, self.y[reps].copy(), s.support[reps].copy(), s.matches[reps].copy(),
+                       self.class_size[self.y[reps]], self.X.shape[0], self.classes)
+
+    def minimal_block(self, mask: int) -> RuleSet:
+        """The minimal rules whose conditions are exactly the attributes of ``mask``.
+
+        They do not depend on the reduct: a value reduct S of x within R is one within any R ⊇ S.
+        """
+        s = self.stats(mask)
+        if s.block is None:
+            chosen = self.admissible(mask) & ~self.smaller_admissible(mask)
+            s.block = self._rules_for(mask, np.flatnonzero(chosen))
+        return s.block
+
+    def blocks(self, attributes: Sequence[int] | None = None, *, minimal: bool = True,
+               possible_rules: bool = True) -> list[tuple[object, RuleSet]]:
+        """The rule library of one reduct as keyed blocks; equal keys hold equal rules across reducts.
+
+        ``minimal``: the minimal rules (value reducts) of every object, one block per subset of the
+        reduct; objects that have none (their elementary set is mixed, or too many answers unknown)
+        get, with ``possible_rules``, the rule over all their known attributes of the reduct, whose
+        certainty is below the threshold. Without ``minimal`` (or above ``max_minimal_attributes``):
+        one rule per elementary set over the reduct (per set of known attributes), the thesis's
+        unsimplified library.
+        """
+        cols = columns(self.X.shape[1], attributes)
+        n = self.X.shape[0]
+        if cols.size == 0 or n == 0:
+            return []
+        full = to_mask(cols)
+        out: list[tuple[object, RuleSet]] = []
+        if minimal and cols.size <= self.max_minimal_attributes:
+            covered = np.zeros(n, dtype=bool)
+            for size in range(1, cols.size + 1):
+                for mask in _subsets_of_size(full, size):
+                    block = self.minimal_block(mask)
+                    if len(block):
+                        covered |= self.admissible(mask) & ~self.smaller_admissible(mask)
+                        out.append((("minimal", mask), block))
+            leftover = np.flatnonzero(~covered) if possible_rules else np.zeros(0, dtype=np.int64)
+        else:
+            leftover = np.arange(n)
+        if leftover.size:
+            # Rule over the object's known answers within the reduct (all of it for complete rows).
+            known = self.X[leftover][:, cols] != UNKNOWN
+            known_masks = (known.astype(np.int64) << np.arange(cols.size)).sum(axis=1)
+            for km in np.unique(known_masks):
+                if km == 0:
+                    continue
+                mask = to_mask(cols[list(from_mask(int(km)))])
+                objects = leftover[known_masks == km]
+                block = self._rules_for(mask, objects)
+                if len(block):
+                    out.append((("elementary", full, mask, objects.tobytes()), block))
+        return out
+
+    def rules(self, attributes: Sequence[int] | None = None, *, minimal: bool = True,
+              possible_rules: bool = True) -> RuleSet:
+        """The rule library of one reduct as one RuleSet, by decision, support, length, values."""
+        n = self.X.shape[0]
+        cols = columns(self.X.shape[1], attributes)
+        blocks = self.blocks(cols, minimal=minimal, possible_rules=possible_rules)
+        kind: RuleKind = "minimal" if minimal and cols.size <= self.max_minimal_attributes else "elementary"
+        if not blocks:
+            return empty_ruleset(self.X.shape[1], n, self.classes, kind)
+        merged = concat([b for _, b in blocks])
+        order = np.lexsort((*(merged.conditions[:, a] for a in reversed(range(merged.conditions.shape[1]))),
+                            merged.lengths, -merged.support, merged.decision))
+        out = merged.subset(order)
+        return RuleSet(out.conditions, out.decision, out.support, out.matches, out.class_size, n, self.classes, kind)
+
+
+def _subsets_of_size(full: int, size: int):
+    bits = from_mask(full)
+    from itertools import combinations
+
+    for combo in combinations(bits, size):
+        yield to_mask(combo)
+
+
+def induce_rules(X: np.ndarray, y: np.ndarray | Sequence, attributes: Sequence[int] | None = None, *,
+                 minimal: bool = True, certainty_threshold: float = 1.0, possible_rules: bool = True,
+                 max_minimal_attributes: int = MAX_MINIMAL_ATTRIBUTES) -> RuleSet:
+    """The rule library of one attribute subset (usually a reduct); see ``RuleInducer.rules``."""
+    inducer = RuleInducer(X, y, certainty_threshold=certainty_threshold,
+                          max_minimal_attributes=max_minimal_attributes)
+    return inducer.rules(attributes, minimal=minimal, possible_rules=possible_rules)
