@@ -27,6 +27,12 @@ Departures from the thesis, and why:
   calibration points in the board plane). ``transform()`` uses the network itself; off the board
   plane (pen lifted) it adds the normal offset through that affine matrix's normal column, since
   the network never saw such points.
+
+Measured on Table 4.3.1's 16 pairs: 14 train and 2 validate, the network has 63 weights for 42
+residuals, so it interpolates the training pairs within a few epochs and early stopping rests on 2
+points. The in-sample residuals then depend on the seed (0.1-3.3 mm mean |e| over seeds 0-5), the
+leave-one-out error (1.2-2.9 mm) is no better than the linear fits', and outside the sampled
+points it extrapolates poorly (18 mm from the rigid fit at the unsampled corner (32, 15) cm).
 """
 
 from __future__ import annotations
@@ -223,4 +229,6 @@ def fit_ann(board: np.ndarray, robot: np.ndarray, *, hidden: int = 10, seed: int
         "affine_fit_rms_m": nonlinearity,  # how far the network is from its reported matrix
         "network": net,
     }
+    if len(test):  # held out of training and validation (the thesis's test set)
+        info["test_mean_abs"] = np.mean(np.abs(predict(board[test]) - robot[test]), axis=0).tolist()
     return matrix, predict, info

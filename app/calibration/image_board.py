@@ -85,7 +85,8 @@ def image_to_board_matrix(image_rect: object, board_rect: object, *, z: float = 
         sx = sy = s
     else:
         if wi <= 0 or hi <= 0:  # eqs. 4.4-4.5 divide by the image extent
-            raise ValueError("independent scaling (eqs. 4.4-4.5) needs an image_rect of non-zero width and height")
+            raise ValueError("independent scaling (eqs. 4.4-4.5) needs an image_rect of non-zero "
+                             "width and height")
         sx, sy = wb / wi, hb / hi
     # x = x_min + margin + (u - u_min) s, eq. 4.4 (margin 0 when stretched)
     tx = x0 + (wb - wi * sx) / 2.0 - u0 * sx

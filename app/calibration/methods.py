@@ -7,10 +7,12 @@ measured for them (N, 3, metres) and returns a :class:`Calibration`: the 4x4 hom
 
 Methods (``METHODS``):
 
-- ``least_squares``: the affine map x' = A x + t by least squares over all pairs (eqs. 4.15-4.17
-  solved jointly). Chosen over ``rigid`` as the default linear fit because the robot's measured
-  end-effector positions carry kinematic scale and shear errors (in Table 4.3.1 a 1 cm board step
-  moves the hand 0.9-1.3 cm) that an affine map absorbs and a rigid one cannot.
+- ``least_squares``: the affine map x' = A x + t by least squares over all pairs (eqs. 4.15-4.17's
+  twelve coefficients solved jointly). Chosen as ``least_squares`` over ``rigid`` because it is
+  exact for any affine relation, so it also absorbs the scale and shear errors of the robot's own
+  kinematics (on Table 4.3.1 its in-plane scales are 0.98 and 1.06), and no affine map has smaller
+  residuals. With few, noisy pairs ``rigid`` (6 parameters instead of 9) generalises a little
+  better: leave-one-out on Table 4.3.1, 1.55/1.57/0.84 mm against 1.73/1.73/0.88 mm.
 - ``rigid``: rotation + translation (eqs. 4.7-4.9, the thesis's own model: "scaling will not play
   any role") by the Kabsch/Umeyama SVD, with the reflection check (det = -1 -> flip the weakest
   axis, giving the best proper rotation).
@@ -33,7 +35,6 @@ the plane normal (geometry.py), so each method returns a proper invertible 4x4.
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -74,7 +75,8 @@ def fit_four_point(board: np.ndarray, robot: np.ndarray, *,
         chosen = select_spread(board)
     else:
         chosen = np.asarray(indices, dtype=int)
-        if chosen.ndim != 1 or len(set(chosen.tolist())) != 4 or chosen.min() < 0 or chosen.max() >= len(board):
+        if (chosen.ndim != 1 or len(set(chosen.tolist())) != 4
+                or chosen.min() < 0 or chosen.max() >= len(board)):
             raise ValueError(f"four_point: indices must be 4 distinct pair indices in [0, {len(board)})")
     matrix = fit_affine(board[chosen], robot[chosen])  # eq. 4.18 in plane coordinates
     return matrix, _matrix_predict(matrix), {"model": "affine", "indices": sorted(chosen.tolist())}
@@ -83,35 +85,37 @@ def fit_four_point(board: np.ndarray, robot: np.ndarray, *,
 def select_spread(board: np.ndarray, k: int = 4) -> np.ndarray:
     """Indices of the k board points whose affine design rows maximise det(X^T X) (D-optimal).
 
-    Greedy start (each step adds the point maximising the pseudo-determinant), then single-point
-    exchanges until none improves; ties go to the lowest index, so the choice is deterministic.
+    Greedy start (each step adds the point maximising the pseudo-determinant), then the best
+    single-point exchange while one improves; ties go to the lowest index, so it is deterministic.
     """
     frame = BoardFrame.of(board)
-    design = np.column_stack([frame.to_local(board)[:, : frame.dims], np.ones(len(board))])
+    n = len(board)
+    if n < k:
+        raise ValueError(f"need at least {k} board points, got {n}")
+    design = np.column_stack([frame.to_local(board)[:, : frame.dims], np.ones(n)])
     design /= np.abs(design).max(axis=0)  # comparable columns; the determinant ratio is unchanged
-    if len(board) < k:
-        raise ValueError(f"need at least {k} board points, got {len(board)}")
+    rank = design.shape[1]
 
-    def volume(rows: list[int]) -> float:
-        s = np.linalg.svd(design[rows], compute_uv=False)[: min(len(rows), design.shape[1])]
-        return float(np.prod(s**2))
+    def volumes(sets: np.ndarray) -> np.ndarray:  # (M, size) index sets -> pseudo-determinants
+        s = np.linalg.svd(design[sets], compute_uv=False)[:, : min(sets.shape[1], rank)]
+        return np.prod(s**2, axis=1)
 
     chosen = [int(np.argmax(np.linalg.norm(design[:, :-1], axis=1)))]
     while len(chosen) < k:
-        rest = [j for j in range(len(board)) if j not in chosen]
-        chosen.append(max(rest, key=lambda j: (volume(chosen + [j]), -j)))
-    best = volume(chosen)
-    improved = True
-    while improved:
-        improved = False
-        for pos, j in itertools.product(range(k), range(len(board))):
-            if j in chosen:
-                continue
-            trial = chosen[:pos] + [j] + chosen[pos + 1:]
-            v = volume(trial)
-            if v > best * (1.0 + 1e-12):
-                chosen, best, improved = trial, v, True
-    return np.array(sorted(chosen))
+        v = volumes(np.column_stack([np.tile(chosen, (n, 1)), np.arange(n)]))
+        v[chosen] = -1.0
+        chosen.append(int(np.argmax(v)))
+    chosen_arr = np.array(chosen)
+    best = float(volumes(chosen_arr[None, :])[0])
+    while True:
+        trials = np.tile(chosen_arr, (k * n, 1))
+        trials[np.arange(k * n), np.repeat(np.arange(k), n)] = np.tile(np.arange(n), k)
+        v = volumes(trials)
+        v[np.isin(np.tile(np.arange(n), k), chosen_arr)] = -1.0  # swapping in a chosen point
+        i = int(np.argmax(v))
+        if v[i] <= best * (1.0 + 1e-12):
+            return np.sort(chosen_arr)
+        chosen_arr, best = trials[i], float(v[i])
 
 
 def fit_fundamental(board: np.ndarray, robot: np.ndarray) -> tuple[np.ndarray, Predict, dict]:
@@ -146,6 +150,11 @@ def fit_fundamental(board: np.ndarray, robot: np.ndarray) -> tuple[np.ndarray, P
     the mean distance to it is sqrt(3). With N = 4 coplanar pairs there are 12 equations for 11
     unknowns; a second near-zero singular value means the points are degenerate (e.g. three
     collinear) and raises.
+
+    Caution: the projective model has 2 more degrees of freedom than an affine one and uses them
+    on noise. On Table 4.3.1 it fits the pairs best (leave-one-out 1.25/1.53/0.89 mm) but with a
+    27 % change of w across the data, and at the unsampled corner (32, 15) cm of the drawing
+    rectangle it departs 13 mm from the rigid fit. ``info["perspective"]`` reports that change.
     """
     frame = BoardFrame.of(board)
     dims = frame.dims
@@ -165,9 +174,12 @@ def fit_fundamental(board: np.ndarray, robot: np.ndarray) -> tuple[np.ndarray, P
     for k in range(3):  # x'_k (h_4 . x) - h_k . x = 0
         a[k::3, k * m:(k + 1) * m] = -x
         a[k::3, 3 * m:] = xr[:, k:k + 1] * x
-    _, s, vt = np.linalg.svd(a)
+    if len(a) < a.shape[1]:  # 4m - 1 equations: pad so the reduced SVD keeps the null vector
+        a = np.vstack([a, np.zeros((a.shape[1] - len(a), a.shape[1]))])
+    _, s, vt = np.linalg.svd(a, full_matrices=False)
     if s[needed - 1] <= 1e-8 * s[0]:
-        raise ValueError("fundamental: degenerate pairs (e.g. three collinear), the DLT has no unique solution")
+        raise ValueError("fundamental: degenerate pairs (e.g. three collinear), "
+                         "the DLT has no unique solution")
     hn = vt[-1].reshape(4, m)
     if frame.planar:  # complete the normal column from the map's Jacobian at the centroid
         x0, w0 = hn[:3, 2], hn[3, 2]
@@ -187,16 +199,15 @@ def fit_fundamental(board: np.ndarray, robot: np.ndarray) -> tuple[np.ndarray, P
     t_robot_inv[:3, :3] *= 1.0 / s_r
     t_robot_inv[:3, 3] = c_r
     matrix = t_robot_inv @ hn @ t_board  # step 14, with the inverse
-    w_centroid = matrix[3] @ np.append(frame.origin, 1.0)
-    matrix = matrix / w_centroid  # fixes scale and sign: w = 1 at the board centroid
     if abs(matrix[3, 3]) > 1e-9 * np.abs(matrix).max():
-        matrix = matrix / matrix[3, 3]
+        matrix = matrix / matrix[3, 3]  # the usual scale: last row [0 0 0 1] for an affine map
+    else:  # the board origin maps to infinity: fix the scale at the centroid instead
+        matrix = matrix / (matrix[3] @ np.append(frame.origin, 1.0))
     extent = float(np.max(np.linalg.norm(board - frame.origin, axis=1)))
-    return matrix, _matrix_predict(matrix), {
-        "model": "projective",
-        # relative change of w across the board: 0 for an affine map
-        "perspective": float(np.linalg.norm(matrix[3, :3]) * extent / abs(matrix[3] @ np.append(frame.origin, 1.0))),
-    }
+    w_centroid = float(matrix[3] @ np.append(frame.origin, 1.0))
+    # relative change of w from the centroid to the farthest pair: 0 for an affine map
+    perspective = float(np.linalg.norm(matrix[3, :3]) * extent / abs(w_centroid))
+    return matrix, _matrix_predict(matrix), {"model": "projective", "perspective": perspective}
 
 
 def _matrix_predict(matrix: np.ndarray) -> Predict:

@@ -245,3 +245,13 @@ def test_result_dict_follows_the_contract():
     assert len(body["residuals"]["mean_abs"]) == 3 and len(body["residuals"]["rmse"]) == 3
     assert len(body["loo_mean_abs"]) == 3
     assert cal.transform(board[0]).shape == (3,)
+
+
+def test_ann_thesis_split_holds_out_a_test_set():
+    board = board_grid()
+    robot = apply_matrix(rigid_matrix(21), board)
+    cal = calibrate("ann", board, robot, val_fraction=0.15, test_fraction=0.10, loo=False)
+    train, val, test = (set(cal.info[k]) for k in ("train_indices", "validation_indices", "test_indices"))
+    assert (len(train), len(val), len(test)) == (45, 9, 6)  # the thesis's 60-point split
+    assert not (train & val or train & test or val & test)
+    assert len(cal.info["test_mean_abs"]) == 3
