@@ -41,12 +41,22 @@ def make_engine(url: str) -> Engine:
 
         @event.listens_for(engine, "connect")
         def _sqlite_pragmas(dbapi_connection, _record):  # noqa: ANN001
+            # SQLAlchemy, not pysqlite, decides where transactions begin (savepoints work, see _begin).
+            dbapi_connection.isolation_level = None
             cursor = dbapi_connection.cursor()
             cursor.execute("PRAGMA journal_mode=WAL")
             cursor.execute("PRAGMA foreign_keys=ON")
             cursor.execute("PRAGMA busy_timeout=30000")
             cursor.execute("PRAGMA synchronous=NORMAL")
             cursor.close()
+
+        @event.listens_for(engine, "begin")
+        def _begin(connection):  # noqa: ANN001
+            # IMMEDIATE takes the write lock up front: nearly every request writes (audit rows), and a
+            # deferred transaction that reads first fails with SQLITE_BUSY when it later tries to write.
+            # Read-only work (health checks) asks for a plain deferred BEGIN and never waits for writers.
+            deferred = connection.get_execution_options().get("read_only", False)
+            connection.exec_driver_sql("BEGIN" if deferred else "BEGIN IMMEDIATE")
 
         return engine
     # pre_ping: a restarted PostgreSQL costs the next request one reconnect, not an error.

@@ -16,6 +16,7 @@ from sqlalchemy.exc import DBAPIError, OperationalError, TimeoutError as PoolTim
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app import vocabulary
+from app.auth.deps import Officer
 from app.config import get_settings
 from app.db import get_engine
 from app.errors import AppError
@@ -141,14 +142,14 @@ def create_app() -> FastAPI:
     def health() -> JSONResponse:
         """200 when the service and its database answer (no login)."""
         try:
-            with get_engine().connect() as connection:
+            with get_engine().connect().execution_options(read_only=True) as connection:
                 connection.execute(text("SELECT 1"))
         except Exception:  # noqa: BLE001 - any failure means "not healthy"
             return JSONResponse({"status": "unavailable", "database": "down"}, status_code=503)
         return JSONResponse({"status": "ok", "database": "ok"})
 
     @app.get("/api/vocabulary", tags=["service"], operation_id="get_vocabulary")
-    def get_vocabulary() -> dict:
+    def get_vocabulary(_: Officer) -> dict:
         """Every attribute, code, label and band (thesis Tables 3.3.1-3.3.10): the console never hard-codes them."""
         return vocabulary.as_dict()
 

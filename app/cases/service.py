@@ -73,8 +73,7 @@ def update_case(session: Session, case_id: int, data: CaseUpdate, principal: Pri
 def _superseded(session: Session, ids: list[int]) -> dict[int, int]:
     if not ids:
         return {}
-    rows = session.execute(select(Statement.supersedes_id, Statement.id)
-                           .where(Statement.supersedes_id.in_(ids))).tuples()
+    rows = session.execute(select(Statement.supersedes_id, Statement.id).where(Statement.supersedes_id.in_(ids)))
     return {old: new for old, new in rows}
 
 

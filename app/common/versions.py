@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import secrets
+
 from sqlalchemy import select, update
 from sqlalchemy.orm import Session
 
@@ -12,12 +14,15 @@ VIEWS = "views"
 
 
 def bump(session: Session, name: str) -> None:
+    stamp = secrets.token_hex(16)
     result = session.execute(update(DataVersion).where(DataVersion.name == name)
-                             .values(version=DataVersion.version + 1))
+                             .values(version=DataVersion.version + 1, stamp=stamp))
     if result.rowcount == 0:
-        session.add(DataVersion(name=name, version=1))
+        session.add(DataVersion(name=name, version=1, stamp=stamp))
         session.flush()
 
 
-def current(session: Session, name: str) -> int:
-    return session.scalar(select(DataVersion.version).where(DataVersion.name == name)) or 0
+def current(session: Session, name: str) -> tuple[int, str]:
+    """(counter, stamp) of a dataset; (0, "") before its first change."""
+    row = session.execute(select(DataVersion.version, DataVersion.stamp).where(DataVersion.name == name)).first()
+    return (row[0], row[1]) if row else (0, "")

@@ -85,3 +85,6 @@ class DataVersion(Base):
 
     name: Mapped[str] = mapped_column(String(32), primary_key=True)
     version: Mapped[int] = mapped_column(Integer, default=0)
+    # A fresh random stamp per change: a cache keyed on it can never mistake a rolled-back change for
+    # a later one that happens to reach the same counter value.
+    stamp: Mapped[str] = mapped_column(String(32), default="")

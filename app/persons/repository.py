@@ -32,8 +32,9 @@ def ids_by_external_id(session: Session, external_ids: Sequence[str]) -> dict[st
     ids = list(external_ids)
     for start in range(0, len(ids), 500):
         chunk = ids[start:start + 500]
-        out.update(session.execute(select(Person.external_id, Person.id)
-                                   .where(Person.external_id.in_(chunk), Person.deleted_at.is_(None))).tuples())
+        rows = session.execute(select(Person.external_id, Person.id)
+                               .where(Person.external_id.in_(chunk), Person.deleted_at.is_(None)))
+        out.update({external_id: person_id for external_id, person_id in rows})
     return out
 
 

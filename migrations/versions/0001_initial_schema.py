@@ -51,6 +51,7 @@ def upgrade() -> None:
     op.create_table('data_versions',
     sa.Column('name', sa.String(length=32), nullable=False),
     sa.Column('version', sa.Integer(), nullable=False),
+    sa.Column('stamp', sa.String(length=32), nullable=False),
     sa.PrimaryKeyConstraint('name', name=op.f('pk_data_versions'))
     )
     op.create_table('model_versions',
@@ -372,8 +373,10 @@ def downgrade() -> None:
 
 
 def _seed_counters() -> None:
-    counters = sa.table('data_versions', sa.column('name', sa.String), sa.column('version', sa.Integer))
-    op.bulk_insert(counters, [{'name': 'persons', 'version': 0}, {'name': 'views', 'version': 0}])
+    counters = sa.table('data_versions', sa.column('name', sa.String), sa.column('version', sa.Integer),
+                        sa.column('stamp', sa.String))
+    op.bulk_insert(counters, [{'name': 'persons', 'version': 0, 'stamp': ''},
+                              {'name': 'views', 'version': 0, 'stamp': ''}])
 
 
 def _append_only_triggers() -> None:

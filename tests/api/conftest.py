@@ -1,0 +1,91 @@
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterator
+
+import pytest
+from fastapi.testclient import TestClient
+from sqlalchemy.orm import Session
+
+from app.audit.service import Actor
+from app.auth.service import create_user
+
+PASSWORD = "correct horse battery"
+_counter = itertools.count(1)
+
+
+@pytest.fixture
+def app(connection):
+    from app.db import get_session
+    from app.main import create_app
+
+    application = create_app()
+
+    def session_in_test_transaction() -> Iterator[Session]:
+        session = Session(bind=connection, join_transaction_mode="create_savepoint", expire_on_commit=False,
+                          autoflush=False)
+        try:
+            yield session
+            session.commit()
+        except BaseException:
+            session.rollback()
+            raise
+        finally:
+            session.close()
+
+    application.dependency_overrides[get_session] = session_in_test_transaction
+    return application
+
+
+@pytest.fixture
+def client(app) -> Iterator[TestClient]:
+    with TestClient(app) as test_client:
+        yield test_client
+
+
+@pytest.fixture
+def make_user(db):
+    def factory(role: str = "officer", username: str | None = None, password: str = PASSWORD):
+        user = create_user(db, username or f"{role}{next(_counter)}", password, role, actor=Actor(None, "test"))
+        db.commit()
+        return user
+
+    return factory
+
+
+@pytest.fixture
+def login(client, make_user):
+    """Returns Authorization headers for a fresh account of the given role."""
+
+    def factory(role: str = "officer") -> dict[str, str]:
+        user = make_user(role)
+        response = client.post("/api/auth/token", data={"username": user.username, "password": PASSWORD})
+        assert response.status_code == 200, response.text
+        return {"Authorization": f"Bearer {response.json()['access_token']}"}
+
+    return factory
+
+
+@pytest.fixture
+def officer(login):
+    return login("officer")
+
+
+@pytest.fixture
+def analyst(login):
+    return login("analyst")
+
+
+@pytest.fixture
+def admin(login):
+    return login("admin")
+
+
+def person_payload(external_id: str = "P-1", **overrides) -> dict:
+    payload = {"external_id": external_id, "gender": "F", "age": 28, "height_cm": 162.0, "face_type": 4,
+               "face_tone": 2, "eye_shape": 3, "eyebrow": 1, "lip": 6, "nose": 1, "special_mark": 1}
+    payload.update(overrides)
+    return payload
+
+
+CSV_HEADER = "external_id,gender,age,height_cm,face_type,face_tone,eye_shape,eyebrow,lip,nose,special_mark\n"

@@ -1,0 +1,79 @@
+"""Test set-up shared by every suite.
+
+The database is real: SQLite by default, PostgreSQL when TEST_DATABASE_URL says so (CI runs both).
+It is migrated once per run; each API test then runs inside one outer transaction that is rolled back,
+so tests never see each other's rows. Tests that need real commits across processes (worker, browser)
+make their own database instead.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+_TMP = Path(tempfile.mkdtemp(prefix="eyewitness-tests-"))
+TEST_DATABASE_URL = os.environ.get("TEST_DATABASE_URL") or f"sqlite:///{_TMP / 'test.db'}"
+os.environ["DATABASE_URL"] = TEST_DATABASE_URL
+os.environ["EYEWITNESS_DATA_DIR"] = str(_TMP / "var")
+os.environ["EYEWITNESS_ENVIRONMENT"] = "test"
+os.environ["EYEWITNESS_EMBEDDED_WORKER"] = "false"
+os.environ.setdefault("MUJOCO_GL", "disable")
+
+
+def is_postgres() -> bool:
+    return TEST_DATABASE_URL.startswith("postgres")
+
+
+def reset_database(url: str) -> None:
+    """An empty database at `url`: PostgreSQL's public schema dropped and recreated."""
+    if url.startswith("postgres"):
+        from sqlalchemy import create_engine, text
+
+        engine = create_engine(url.replace("postgresql://", "postgresql+psycopg://", 1)
+                               if url.startswith("postgresql://") else url)
+        with engine.begin() as connection:
+            connection.execute(text("DROP SCHEMA IF EXISTS public CASCADE"))
+            connection.execute(text("CREATE SCHEMA public"))
+        engine.dispose()
+    else:
+        path = Path(url.split("///", 1)[-1])
+        for suffix in ("", "-wal", "-shm"):
+            Path(str(path) + suffix).unlink(missing_ok=True)
+
+
+@pytest.fixture(scope="session")
+def migrated_engine():
+    from app.cli import migrate
+    from app.config import get_settings
+    from app.db import get_engine
+
+    get_settings.cache_clear()
+    reset_database(TEST_DATABASE_URL)
+    migrate()
+    engine = get_engine()
+    yield engine
+    engine.dispose()
+
+
+@pytest.fixture
+def connection(migrated_engine) -> Iterator:
+    connection = migrated_engine.connect()
+    outer = connection.begin()
+    yield connection
+    outer.rollback()
+    connection.close()
+
+
+@pytest.fixture
+def db(connection):
+    """A session inside the test's transaction (commits become savepoints)."""
+    from sqlalchemy.orm import Session
+
+    session = Session(bind=connection, join_transaction_mode="create_savepoint", expire_on_commit=False,
+                      autoflush=False)
+    yield session
+    session.close()
