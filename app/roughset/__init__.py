@@ -40,9 +40,12 @@ Where this departs from the thesis (checked by hand and in tests/roughset agains
    o9, (a7=2) or (a4=4 ^ a10=1), is right.
 9. Table 3.3.23's figures are right for Table 3.3.14 (support 2, 3, 1, 3; strength .2, .3, .1, .3;
    certainty 1; coverage .67, 1, .33, 1); its caption is a copy of Table 3.3.21's.
-10. Filtering reducts by classification accuracy (Table 3.3.24) only removes something when the
-   reducts are approximate: an exact reduct keeps the partition (or POS), hence the accuracy of the
-   whole table. The filter is implemented; approximate reducts are available (``hitting_fraction``).
+10. Filtering reducts by classification accuracy (Table 3.3.24): a reduct of IND(A) keeps the
+   partition, so its accuracy is the whole table's; a decision reduct keeps POS (every lower
+   approximation) but may merge boundary sets, so its accuracy can fall only when the table is
+   inconsistent. On a consistent table every exact reduct scores 100%, so the lower figures of
+   Table 3.3.24 mean the thesis's reducts were not all exact. The filter is implemented; it acts on
+   inconsistent tables and on approximate reducts (``hitting_fraction`` < 1).
 11. The thesis keeps rules with certainty and coverage above 90%. With 5 views per person a rule
    covers all of a person's views only rarely (8 rules of ~66,000 on the benchmark data), so the
    classifier's defaults are certainty >= 1.0 (exact minimal rules) and coverage >= 0.

@@ -5,11 +5,11 @@ fit(X, y, attribute_names):
     of IND(A) (``"indiscernibility"``); an attribute discerns two views only when both answers are
     known (see ``engine``). Exact search up to ``exact_limit`` attributes, greedy beyond.
  2. reducts filtered by classification accuracy (Tables 3.3.20/3.3.24): sum|lower| / sum|upper| over the
-    classes must reach ``accuracy_threshold``. An exact reduct always has the accuracy of the whole
-    table, so this filter only bites for approximate reducts (``hitting_fraction`` < 1) or when the
-    whole table is inconsistent; if no reduct passes, those with the best accuracy are kept
-    (``report_["accuracy_filter_relaxed"]``). At most ``max_reducts`` are kept (best accuracy, then
-    shortest, then attribute order).
+    classes must reach ``accuracy_threshold``. On a consistent table every exact reduct scores 1.0,
+    so the filter acts on inconsistent tables (a decision reduct may merge boundary sets) and on
+    approximate reducts (``hitting_fraction`` < 1). If no reduct passes, those with the best
+    accuracy are kept (``report_["accuracy_filter_relaxed"]``). At most ``max_reducts`` are kept
+    (best accuracy, then shortest, then attribute order).
  3. one rule library per kept reduct: minimal rules (see ``rules``) whose certainty reaches
     ``certainty_threshold``; then the thesis's filter drops rules whose coverage is below
     ``coverage_threshold``.
@@ -36,7 +36,7 @@ rank(x), for a test vector of codes (-1 = unknown answer):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 from typing import Literal, Sequence
 
 import numpy as np
@@ -218,7 +218,9 @@ class RoughSetClassifier:
     def _compile(self, blocks: list[RuleSet], m: int, n: int, n_classes: int) -> None:
         n_lib = len(self.library_blocks_)
         nonempty = [b for b in blocks if len(b)]
-        self.rules_ = concat(nonempty) if nonempty else empty_ruleset(m, n, self.classes_)
+        # The inducer worked on class codes; rules report the original labels.
+        self.rules_ = replace(concat(nonempty), classes=self.classes_) if nonempty else empty_ruleset(
+            m, n, self.classes_)
         rules = self.rules_
         rule_block = np.repeat(np.arange(len(blocks)), [len(b) for b in blocks])
         incidence = np.zeros((len(blocks), n_lib), dtype=bool)
