@@ -110,6 +110,12 @@ def cmd_audit_verify(_: argparse.Namespace) -> None:
         sys.exit(2)
 
 
+def cmd_openapi(_: argparse.Namespace) -> None:
+    from app.main import create_app
+
+    print(json.dumps(create_app().openapi(), indent=1))
+
+
 def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     parser = argparse.ArgumentParser(prog="python -m app", description=__doc__)
@@ -151,6 +157,9 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--methods", nargs="*")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("openapi", help="print the OpenAPI schema (the console's client is generated from it)")
+    p.set_defaults(func=cmd_openapi)
 
     p = sub.add_parser("audit-verify", help="check the audit trail's hash chain")
     p.set_defaults(func=cmd_audit_verify)

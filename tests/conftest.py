@@ -77,3 +77,15 @@ def db(connection):
                       autoflush=False)
     yield session
     session.close()
+
+
+def pytest_addoption(parser):
+    parser.addoption("--min-tests", type=int, default=0,
+                     help="fail the run when fewer tests than this were collected")
+
+
+def pytest_collection_finish(session):
+    floor = session.config.getoption("--min-tests")
+    if floor and len(session.items) < floor:
+        raise pytest.UsageError(f"only {len(session.items)} tests collected, expected at least {floor}: "
+                                "a suite was skipped or lost")

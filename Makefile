@@ -1,0 +1,59 @@
+# The two commands a newcomer needs: `make run` and `make test`. Everything else is set up by them.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+PORT ?= 8000
+# A floor on collected tests: a suite that silently collects nothing (or a tenth of itself) fails.
+MIN_TESTS ?= 150
+DATABASE_URL ?=
+TEST_DATABASE_URL ?=
+export PORT DATABASE_URL TEST_DATABASE_URL
+
+FRONTEND_SOURCES := $(shell find frontend/src frontend/index.html frontend/package.json frontend/vite.config.ts \
+                      frontend/tsconfig.json -type f 2>/dev/null | grep -v '/client/')
+
+.PHONY: run test test-python test-e2e test-pg serve migrate seed evaluate benchmarks chromium clean
+
+run: $(VENV)/.installed frontend/dist/index.html
+	$(BIN)/python -m app migrate
+	$(BIN)/python -m app seed
+	$(BIN)/python -m app serve --port $(PORT)
+
+test: $(VENV)/.installed frontend/dist/index.html chromium
+	$(BIN)/python -m pytest --min-tests=$(MIN_TESTS)
+
+test-pg: $(VENV)/.installed frontend/dist/index.html chromium
+	TEST_DATABASE_URL=$${TEST_DATABASE_URL:-postgresql+psycopg://postgres@127.0.0.1:5432/test} \
+	  $(BIN)/python -m pytest --min-tests=$(MIN_TESTS)
+
+$(VENV)/.installed: pyproject.toml requirements.lock
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --disable-pip-version-check -r requirements.lock
+	$(BIN)/pip install --quiet --disable-pip-version-check --no-deps -e .
+	touch $@
+
+frontend/node_modules/.installed: frontend/package.json frontend/package-lock.json
+	cd frontend && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+frontend/openapi.json: $(VENV)/.installed $(shell find app -name '*.py')
+	$(BIN)/python -m app openapi > $@.tmp && mv $@.tmp $@
+
+frontend/dist/index.html: frontend/node_modules/.installed frontend/openapi.json $(FRONTEND_SOURCES)
+	cd frontend && npm run --silent generate && npm run --silent build
+
+# Debian's Chromium for the end-to-end tests (never a browser downloaded by a test tool).
+chromium:
+	@command -v chromium >/dev/null || { \
+	  echo "installing Debian's chromium for the browser tests"; \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium) >/dev/null; }
+
+benchmarks: $(VENV)/.installed
+	for b in tests/benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+
+evaluate: $(VENV)/.installed
+	$(BIN)/python -m app evaluate
+
+clean:
+	rm -rf $(VENV) frontend/node_modules frontend/dist frontend/openapi.json var .pytest_cache
