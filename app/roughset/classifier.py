@@ -54,6 +54,7 @@ from app.roughset.rules import DONT_CARE, MAX_MINIMAL_ATTRIBUTES, RuleInducer, R
 VoteMode = Literal["count", "support", "certainty_coverage"]
 ReductKind = Literal["decision", "indiscernibility"]
 _NEVER = -3  # stands in for an unknown test answer: equal to no rule code, not even DONT_CARE
+_TIE_DECIMALS = 12
 
 
 @dataclass(frozen=True)
@@ -344,7 +345,9 @@ class RoughSetClassifier:
             agree = (self._train[:, used] == vector[used]) & asked
             np.maximum.at(similarity, self._train_codes, agree.sum(axis=1) / asked.sum())
 
-        order = np.lexsort((np.arange(n_classes), -self._prior, -similarity, -by_partial, -by_rules))
+        # Rounded keys: sums taken in different orders must not break ties that class order should.
+        keys = [np.round(v, _TIE_DECIMALS) for v in (by_rules, by_partial, similarity, self._prior)]
+        order = np.lexsort((np.arange(n_classes), *(-k for k in reversed(keys))))
         levels = (("rules", by_rules), ("partial", by_partial), ("nearest", similarity), ("prior", self._prior))
         score_basis, score = next(((name, s) for name, s in levels if s.max(initial=0) > 0), levels[-1])
         basis = np.select([by_rules > 0, by_partial > 0, similarity > 0], ["rules", "partial", "nearest"], "prior")
@@ -352,18 +355,14 @@ class RoughSetClassifier:
         position = np.empty(n_classes, dtype=np.int64)
         position[order] = np.arange(n_classes)
         shares = _shares(votes)
-        winners: list[object] = []
-        winner_codes = []
-        for lib in range(n_lib):
-            if votes[lib].sum() <= 0:
-                winners.append(None)
-                continue
-            best = np.flatnonzero(shares[lib] >= shares[lib].max() - 1e-12)
-            code = int(best[np.argmin(position[best])])  # ties: the better-ranked class
-            winner_codes.append(code)
-            winners.append(_py(self.classes_[code]))
+        spoke = votes.sum(axis=1) > 0
+        # Each library's top class; ties go to the class ranked higher overall.
+        top = shares >= shares.max(axis=1, initial=0, keepdims=True) - 1e-12
+        winner_codes = np.argmin(np.where(top, position[None, :], n_classes), axis=1)[spoke]
+        winners = iter(winner_codes.tolist())
+        library_winners = tuple(_py(self.classes_[next(winners)]) if s else None for s in spoke.tolist())
         majority, majority_votes = None, 0
-        if winner_codes:
+        if winner_codes.size:
             counts = np.bincount(winner_codes, minlength=n_classes)
             best = np.flatnonzero(counts == counts.max())
             code = int(best[np.argmin(position[best])])
@@ -373,7 +372,7 @@ class RoughSetClassifier:
         fired_ids = tuple(fired[holding[:, lib]] for lib in range(n_lib))
         return RoughSetPrediction(
             classes=self.classes_[order], scores=np.clip(score[order], 0.0, 1.0), basis=basis[order],
-            score_basis=score_basis, votes=votes, library_winners=tuple(winners), majority=majority,
+            score_basis=score_basis, votes=votes, library_winners=library_winners, majority=majority,
             majority_votes=majority_votes, fired=fired_ids,
         )
 

@@ -266,15 +266,17 @@ def classification_quality(X: np.ndarray, y: np.ndarray | Sequence,
 
 def _pair_masks(left: np.ndarray, right: np.ndarray, cols: np.ndarray, unknown_discerns: bool) -> np.ndarray:
     """Attribute bitmask of every (left row, right row) pair: the attributes on which they differ."""
-    masks = np.zeros((left.shape[0], right.shape[0]), dtype=np.uint64)
+    top = int(cols.max()) if cols.size else 0
+    dtype = np.uint16 if top < 16 else np.uint32 if top < 32 else np.uint64  # narrow words: less memory traffic
+    masks = np.zeros((left.shape[0], right.shape[0]), dtype=dtype)
     for a in cols:
         lv = left[:, a][:, None]
         rv = right[:, a][None, :]
         differ = lv != rv
         if not unknown_discerns:
             differ &= (lv != UNKNOWN) & (rv != UNKNOWN)
-        masks |= differ.astype(np.uint64) << np.uint64(a)
-    return masks
+        masks |= differ.astype(dtype) << dtype(a)
+    return masks.astype(np.uint64)
 
 
 @dataclass(frozen=True)
@@ -335,6 +337,10 @@ def discernibility_clauses(X: np.ndarray, y: np.ndarray | Sequence | None = None
         found_weights.append((size[rows][:, None] * size[None, :])[keep])
     all_masks = np.concatenate(found_masks) if found_masks else np.zeros(0, dtype=np.uint64)
     all_weights = np.concatenate(found_weights) if found_weights else np.zeros(0, dtype=np.int64)
+    if cols.size and int(cols.max()) < 22:  # few attributes: a histogram over every mask beats sorting pairs
+        hist = np.bincount(all_masks.astype(np.int64), weights=all_weights, minlength=1 << (int(cols.max()) + 1))
+        distinct = np.flatnonzero(hist)
+        return distinct.astype(np.uint64), hist[distinct].astype(np.int64)
     distinct, inverse = np.unique(all_masks, return_inverse=True)
     weights = np.bincount(inverse.reshape(-1), weights=all_weights, minlength=distinct.size)
     return distinct.astype(np.uint64), weights.astype(np.int64)

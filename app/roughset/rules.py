@@ -125,7 +125,8 @@ def concat(rulesets: Sequence[RuleSet]) -> RuleSet:
 class _Stats:
     group: np.ndarray  # (n,) elementary-set label over the subset, -1 where an answer is unknown
     matches: np.ndarray  # (n,) |C(o)| of the rule "x's values on S => ..." (0 where unknown)
-    support: np.ndarray  # (n,) objects of that set with x's decision
+    pure: np.ndarray  # (n,) the object's set carries one decision only (False where unknown)
+    support: np.ndarray | None = None  # (n,) objects of that set with x's decision; computed when needed
     admissible: np.ndarray | None = None
     smaller_admissible: np.ndarray | None = None
     block: "RuleSet | None" = None
@@ -170,23 +171,38 @@ class RuleInducer:
             key = values
         group = np.full(n, -1, dtype=np.int64)
         matches = np.zeros(n, dtype=np.int64)
-        support = np.zeros(n, dtype=np.int64)
+        pure = np.zeros(n, dtype=bool)
         if known.any():
-            g, counts = np.unique(key[known], return_inverse=True, return_counts=True)[1:]
-            g = g.reshape(-1)
+            g, counts = _relabel(key[known])
             group[known] = g
-            matches[known] = counts[g]
-            _, inv, cnt = np.unique(g * self.n_classes + self.y[known], return_inverse=True, return_counts=True)
-            support[known] = cnt[inv.reshape(-1)]
-        stats = _Stats(group, matches, support)
+            matches[known] = counts
+            # A set is pure when every member has the decision some member wrote into its slot.
+            yk = self.y[known]
+            slot = np.zeros(int(g.max()) + 1, dtype=np.int64)
+            slot[g] = yk
+            pure[known] = (np.bincount(g, weights=yk != slot[g], minlength=slot.size) == 0)[g]
+        stats = _Stats(group, matches, pure)
         self._stats[mask] = stats
         return stats
+
+    def support(self, mask: int) -> np.ndarray:
+        """Per object: how many objects of its set over S share its decision (0 where unknown)."""
+        s = self.stats(mask)
+        if s.support is None:
+            known = s.group >= 0
+            s.support = np.zeros(self.X.shape[0], dtype=np.int64)
+            if known.any():
+                s.support[known] = _relabel(s.group[known] * self.n_classes + self.y[known])[1]
+        return s.support
 
     def admissible(self, mask: int) -> np.ndarray:
         """Objects for which "values on S => own decision" reaches the certainty threshold."""
         s = self.stats(mask)
         if s.admissible is None:
-            s.admissible = (s.group >= 0) & (s.support >= self.certainty_threshold * s.matches - 1e-9)
+            if self.certainty_threshold >= 1.0:
+                s.admissible = s.pure.copy()
+            else:
+                s.admissible = (s.group >= 0) & (self.support(mask) >= self.certainty_threshold * s.matches - 1e-9)
         return s.admissible
 
     def smaller_admissible(self, mask: int) -> np.ndarray:
@@ -215,7 +231,9 @@ class RuleInducer:
         reps = objects[first]
         conditions = np.full((reps.size, self.X.shape[1]), DONT_CARE, dtype=np.int64)
         conditions[:, cols] = self.X[reps][:, cols]
-        return RuleSet(conditions, self.y[reps].copy(), s.support[reps].copy(), s.matches[reps].copy(),
+        # In a pure set every matching object has the decision: support = |C(o)|.
+        support = s.matches[reps].copy() if s.pure[reps].all() else self.support(mask)[reps]
+        return RuleSet(conditions, self.y[reps].copy(), support, s.matches[reps].copy(),
                        self.class_size[self.y[reps]], self.X.shape[0], self.classes)
 
     def minimal_block(self, mask: int) -> RuleSet:
@@ -285,6 +303,31 @@ class RuleInducer:
                             merged.lengths, -merged.support, merged.decision))
         out = merged.subset(order)
         return RuleSet(out.conditions, out.decision, out.support, out.matches, out.class_size, n, self.classes, kind)
+
+
+def _relabel(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Dense labels of equal keys (in key order) and, per element, how many elements share its key.
+
+    The partition step runs once per attribute subset, so it avoids np.unique's overhead: a lookup
+    table when the keys are small (the usual case: parent label x code), one stable sort otherwise.
+    """
+    top = int(key.max())
+    if top < 8 * key.size + 1024:
+        present = np.zeros(top + 1, dtype=np.int64)
+        present[key] = 1
+        labels = np.cumsum(present)[key] - 1
+        counts = np.bincount(labels)
+        return labels, counts[labels]
+    order = np.argsort(key, kind="stable")
+    ordered = key[order]
+    starts = np.empty(key.size, dtype=bool)
+    starts[0] = True
+    starts[1:] = ordered[1:] != ordered[:-1]
+    run = np.cumsum(starts) - 1
+    labels = np.empty(key.size, dtype=np.int64)
+    labels[order] = run
+    counts = np.bincount(run)
+    return labels, counts[labels]
 
 
 def _subsets_of_size(full: int, size: int):
