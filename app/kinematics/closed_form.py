@@ -1,0 +1,148 @@
+"""Closed-form 3-DOF inverse kinematics of the NAO right arm (thesis section 4.5), for the real chain.
+
+As in the thesis, RElbowYaw (q3) and RWristYaw (q5) are held at constants and RShoulderPitch (q1),
+RShoulderRoll (q2) and RElbowRoll (q4) are solved for the ``r_gripper`` position. The derivation is
+redone for the URDF chain p = s + Ry(q1) Rz(q2) u(q4), u(q4) = e + Rx(q3) Rz(q4) v, where
+v = w + Rx(q5) g is the fixed lower-arm-plus-hand vector (``fk.py``):
+
+1. Rotations keep lengths, so |p - s|^2 = |u(q4)|^2 = |e|^2 + |v|^2 + 2 e.Rx(q3) Rz(q4) v, which is
+   linear in (cos q4, sin q4): A cos q4 + B sin q4 = K, hence q4 = atan2(B, A) +- acos(K / hypot(A, B)).
+   (The thesis's law of cosines, c3 = (P^2 - l1^2 - l2^2) / (2 l1 l2), is the special case with no
+   elbow offset, no hand drop and the shoulder at the origin; here the 15 mm elbow offset and the
+   12.13 mm hand drop enter A, B and K.)
+2. Ry(q1) leaves the y component alone, so the y row gives sin q2 ux + cos q2 uy = d_y, i.e.
+   sin(q2 + atan2(uy, ux)) = d_y / hypot(ux, uy): two branches for q2.
+3. The rest is a rotation in the x-z plane: q1 = atan2(d_x, d_z) - atan2(m_x, m_z), m = Rz(q2) u.
+
+Up to four branches (2 for q4 x 2 for q2); those within the URDF limits are kept and the one nearest
+a reference posture is returned. A point with no valid branch is reported unreachable, with the
+best-effort angles (clipped to the limits) and their true residual; it is never silently clipped.
+
+Departures from the thesis's eqs. 4.49-4.51 and its theta_2 step:
+(a) its Table 4.5.1 chain has no elbow offset (|e| = 10.607 cm, not 10.5), no hand drop
+    (|v| = 11.435 cm, not 11.37) and no shoulder offset, so its P is not the r_gripper position;
+    and its planar two-link model (RShoulderRoll parallel to RElbowRoll) is exact only for
+    RElbowYaw = 0; the derivation here holds for any fixed RElbowYaw and RWristYaw;
+(b) its P_x, P_y, P_z are coordinates in DH frame 0 (z0 = the RShoulderPitch axis, the torso's y),
+    not torso coordinates: a torso point has to be moved into that frame first (eq. 4.47's T_0^torso);
+(c) tan(theta_1) = P_y / P_x comes from dividing (4.50) by (4.49), not (4.51) by (4.50);
+(d) writing k1 = l1 + l2 c3 = cos(alpha), k2 = l2 s3 = sin(alpha) silently assumes k1^2 + k2^2 = 1:
+    the correct step is -P_z = r sin(theta_2 + alpha) with r = hypot(k1, k2), so
+    theta_2 = atan2(-P_z, +-sqrt(r^2 - P_z^2)) - atan2(k2, k1);
+(e) it keeps one branch (s3 = +sqrt(1 - c3^2) and the + root) without checking joint limits.
+Its Table 4.5.2 also calls RShoulderRoll "RShoulderYaw".
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.kinematics.common import DRAWING_POSTURE, IKResult, POSITION_TOLERANCE, as_points, wrap
+from app.kinematics.fk import fk
+from app.kinematics.nao import GRIPPER_OFFSET, LOWER, RIGHT_ARM, UPPER
+
+_S = np.asarray(RIGHT_ARM[0].parent_offset)
+_E = np.asarray(RIGHT_ARM[2].parent_offset)
+_W = np.asarray(RIGHT_ARM[4].parent_offset)
+_G = np.asarray(GRIPPER_OFFSET)
+# Rounding slack on the cosine/sine arguments and the limits.
+_SLACK = 1e-12
+
+
+def _branches(d: np.ndarray, q3: np.ndarray, q5: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """All four (q1, q2, q3, q4, q5) branches for shoulder-relative targets d (N, 3).
+
+    q3, q5: (N,) fixed elbow and wrist yaws. Returns (N, 4, 5) angles (wrapped, limits not
+    checked) and (N, 4) geometric validity.
+    """
+    n = len(d)
+    q3 = np.broadcast_to(np.asarray(q3, dtype=float), (n,))
+    q5 = np.broadcast_to(np.asarray(q5, dtype=float), (n,))
+    c3, s3 = np.cos(q3)[:, None], np.sin(q3)[:, None]
+    vx = _W[0] + _G[0]  # v = w + Rx(q5) g
+    vy = (-_G[2] * np.sin(q5))[:, None]
+    vz = (_G[2] * np.cos(q5))[:, None]
+    ex, ey, ez = _E[0], _E[1] * c3, -_E[1] * s3  # Rx(q3)^T e
+    A = ex * vx + ey * vy
+    B = ey * vx - ex * vy
+    C = ez * vz
+    K = 0.5 * (np.einsum("ij,ij->i", d, d)[:, None] - _E @ _E - (vx * vx + vy * vy + vz * vz)) - C
+    cos_arg = K / np.hypot(A, B)  # (N, 1)
+    ok4 = np.abs(cos_arg) <= 1 + _SLACK
+    delta = np.arccos(np.clip(cos_arg, -1.0, 1.0))
+    phi = np.arctan2(B, A)
+    q4 = np.concatenate([phi + delta, phi - delta], axis=1)  # (N, 2)
+
+    c4, s4 = np.cos(q4), np.sin(q4)
+    u4x = c4 * vx - s4 * vy
+    u4y = s4 * vx + c4 * vy
+    ux = _E[0] + u4x
+    uy = _E[1] + c3 * u4y - s3 * vz
+    uz = s3 * u4y + c3 * vz
+    sin_arg = d[:, 1:2] / np.hypot(ux, uy)
+    ok2 = np.abs(sin_arg) <= 1 + _SLACK
+    gamma = np.arcsin(np.clip(sin_arg, -1.0, 1.0))
+    beta = np.arctan2(uy, ux)
+    q2 = np.stack([gamma - beta, np.pi - gamma - beta], axis=2)  # (N, 2 q4, 2 q2)
+
+    c2, s2 = np.cos(q2), np.sin(q2)
+    mx = c2 * ux[..., None] - s2 * uy[..., None]
+    mz = np.broadcast_to(uz[..., None], mx.shape)
+    q1 = np.arctan2(d[:, 0], d[:, 2])[:, None, None] - np.arctan2(mx, mz)
+
+    q = np.empty((n, 2, 2, 5))
+    q[..., 0] = q1
+    q[..., 1] = q2
+    q[..., 2] = q3[:, None, None]
+    q[..., 3] = q4[..., None]
+    q[..., 4] = q5[:, None, None]
+    q = wrap(q).reshape(n, 4, 5)
+    valid = (ok4[:, :, None] & ok2[:, :, None]).repeat(2, axis=2).reshape(n, 4)
+    return q, valid
+
+
+def closed_form(p: np.ndarray, q3, q5, reference: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Core solver: p (N, 3), q3 and q5 scalars or (N,), reference (N, 5) -> angles (N, 5), found (N,).
+
+    ``found`` marks a branch within the joint limits; the others carry best-effort angles.
+    """
+    n = len(p)
+    q, geometric = _branches(p - _S, q3, q5)
+    in_limits = np.all((q >= LOWER - _SLACK) & (q <= UPPER + _SLACK), axis=-1)
+    valid = geometric & in_limits
+    cost = np.where(valid, np.sum((q - reference[:, None, :]) ** 2, axis=-1), np.inf)
+    best = np.argmin(cost, axis=1)
+    angles = np.clip(q[np.arange(n), best], LOWER, UPPER)
+    found = valid[np.arange(n), best]
+    if not np.all(found):
+        # Best effort for unreachable points: every branch clipped to the limits, least residual.
+        miss = ~found
+        q_all = np.clip(q[miss], LOWER, UPPER)  # (m, 4, 5)
+        err_all = np.linalg.norm(fk(q_all.reshape(-1, 5)).reshape(-1, 4, 3) - p[miss, None, :], axis=-1)
+        angles[miss] = q_all[np.arange(len(q_all)), np.argmin(err_all, axis=1)]
+    return angles, found
+
+
+def solve_ik_closed_form(points, *, elbow_yaw: float | None = None, wrist_yaw: float | None = None,
+                         reference=None, tolerance: float = POSITION_TOLERANCE) -> IKResult:
+    """Closed-form IK with RElbowYaw and RWristYaw fixed (defaults: ``DRAWING_POSTURE``'s values).
+
+    ``points`` (N, 3) or (3,) in the torso frame (m). ``reference`` (5,) or (N, 5) picks the branch
+    (default ``DRAWING_POSTURE``). Returns an ``IKResult`` with ``iterations`` all zero; a point
+    is reachable when a branch lies within the joint limits (its residual is then ~1e-16 m).
+    """
+    p, single = as_points(points)
+    q3 = float(DRAWING_POSTURE[2] if elbow_yaw is None else elbow_yaw)
+    q5 = float(DRAWING_POSTURE[4] if wrist_yaw is None else wrist_yaw)
+    for k, value in ((2, q3), (4, q5)):
+        if not LOWER[k] <= value <= UPPER[k]:
+            raise ValueError(f"{RIGHT_ARM[k].name} = {value} is outside [{LOWER[k]}, {UPPER[k]}]")
+    n = len(p)
+    ref = np.broadcast_to(DRAWING_POSTURE if reference is None else np.asarray(reference, float), (n, 5))
+    angles, found = closed_form(p, q3, q5, ref)
+    error = np.linalg.norm(fk(angles) - p, axis=-1)
+    reachable = found & (error <= tolerance)
+    iterations = np.zeros(n, dtype=int)
+    if single:
+        return IKResult(angles[0], error[0], reachable[0], iterations[0])
+    return IKResult(angles, error, reachable, iterations)
