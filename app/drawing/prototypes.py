@@ -149,7 +149,7 @@ def _face_outline(code: int) -> Stroke:
     if code == 6:  # Diamond: narrow forehead and chin, widest at the cheekbones
         return _outline_polygon([(128, 24), (177, 122), (118, 242)], [22, 26, 16])
     if code == 7:  # Inverted triangle: wide forehead, tapering to a narrow pointed chin
-        return _outline_polygon([(176, 30), (170, 140), (107, 242)], [28, 60, 8])
+        return _outline_polygon([(176, 30), (170, 140), (109, 242)], [28, 60, 8])
     if code == 8:  # Triangle: narrow forehead, widening to a wide jaw
         return _outline_polygon([(134, 26), (160, 110), (180, 212), (152, 240)], [20, 60, 26, 16])
     raise KeyError(code)
@@ -213,9 +213,14 @@ def _outside_zones(points: np.ndarray, zones) -> np.ndarray:
 
 def tone_strokes(tone: int, face_type: int, special_mark: int = 1) -> list[Stroke]:
     """Hatching for a face tone inside a face type's outline, clear of the features and of the mark."""
+    return [s.copy() for s in _tone_strokes(tone, face_type, special_mark)]
+
+
+@lru_cache(maxsize=256)
+def _tone_strokes(tone: int, face_type: int, special_mark: int) -> tuple[Stroke, ...]:
     spec = TONE_HATCHING[tone]
     if spec is None:
-        return []
+        return ()
     spacing, angles = spec
     zones = list(_CLEAR_ZONES)
     parts = vocab.special_mark_parts(special_mark)
@@ -237,7 +242,9 @@ def tone_strokes(tone: int, face_type: int, special_mark: int = 1) -> list[Strok
             pieces = [p[[0, -1]] for p in split_where(line, keep, min_points=4)]
             # alternate direction line by line, as a hand hatches (shorter pen-up moves)
             strokes.extend(p[::-1] if k % 2 else p for p in pieces)
-    return strokes
+    for stroke in strokes:
+        stroke.setflags(write=False)
+    return tuple(strokes)
 
 
 # --------------------------------------------------------------------------------------------
@@ -564,8 +571,8 @@ _NOSES: dict[int | None, _Nose] = {
 MARK_SPOTS: dict[int, tuple[float, float]] = {
     1: (AXIS_X - 32, 68.0),   # upper left, as seen by the viewer
     2: (AXIS_X + 32, 68.0),   # upper right
-    3: (AXIS_X - 38, 172.0),  # lower left
-    4: (AXIS_X + 38, 172.0),  # lower right
+    3: (AXIS_X - 35, 168.0),  # lower left
+    4: (AXIS_X + 35, 168.0),  # lower right
 }
 
 
