@@ -59,6 +59,7 @@ with condition parameters ``CONDITIONS[condition]``:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -398,3 +399,83 @@ def simulate_views(population: Population, per_person: int, condition: str, seed
         confidence[:, i] = np.where(unknown[key], 0, np.where(sure, 1, 2))
     return SimulatedViews(person, gender, age, height, codes, confidence, condition, witness,
                           {key: value & ~unknown[key] for key, value in correct.items()})
+
+
+def oracle_log_likelihood(population: Population, views: SimulatedViews, i: int) -> np.ndarray:
+    """log P(view i | person) for every person under the simulator's own model, knowing each person's
+    hidden perceived values: a ceiling no method that sees only records and views can beat on average.
+
+    Only the witness's identity is integrated out approximately (skill 1, biases as extra variance,
+    rounding as uniform variance), so it is an estimate of the Bayes ceiling, not its exact value.
+    """
+    params = CONDITIONS[views.condition]
+    n = len(population)
+    ll = np.zeros(n)
+    conf = views.confidence[i]
+
+    def confidence_term(hit: np.ndarray, c: int) -> np.ndarray:
+        p_sure = np.where(hit, params.sure_if_right, params.sure_if_wrong)
+        return np.log(p_sure if c == 1 else 1 - p_sure) if c else 0.0
+
+    g = int(views.gender[i])
+    if g >= 0:
+        hit = population.gender == g
+        ll += np.where(hit, math.log(1 - params.gender_error), math.log(params.gender_error))
+        ll += confidence_term(hit, int(conf[0]))
+    if views.age[i] >= 0:
+        a = float(views.age[i])
+        pa = population.age + population.perceived_age_offset.astype(np.float64)
+        mu = pa + params.age_regression * (MEAN_AGE_ANCHOR - pa)
+        sd2 = ((params.age_sd_intercept + params.age_sd_slope * pa) ** 2 + params.witness_age_bias_sd ** 2
+               + params.age_heaping * 25 / 12 + 1 / 12)
+        dens = np.exp(-0.5 * (a - mu) ** 2 / sd2) / np.sqrt(2 * math.pi * sd2)
+        ll += np.log((1 - params.age_gross_error) * dens + params.age_gross_error / 55)
+        ll += confidence_term(np.abs(a - pa) <= 5, int(conf[1]))
+    if np.isfinite(views.height[i]):
+        h = float(views.height[i])
+        ph = population.height + population.perceived_height_offset.astype(np.float64)
+        mean = np.where(population.gender == 1, HEIGHT_MEAN[1], HEIGHT_MEAN[0])
+        mu = ph + params.height_regression * (mean - ph)
+        sd2 = params.height_sd ** 2 + params.witness_height_bias_sd ** 2 + params.height_inches * 2.54 ** 2 / 12
+        ll += -0.5 * (h - mu) ** 2 / sd2
+        ll += confidence_term(np.abs(h - ph) <= 5 + 1e-3, int(conf[2]))
+    for j, key in enumerate(FACIAL_KEYS):
+        a = int(views.codes[i, j])
+        if a <= 0:
+            continue
+        table = _answer_table(key, params)
+        perceived = population.perceived_codes[:, j]
+        ll += np.log(table[perceived, a])
+        ll += confidence_term(perceived == a, int(conf[3 + j]))
+    return ll
+
+
+def _answer_table(key: str, params: ConditionParameters) -> np.ndarray:
+    """P(answer | perceived value) of the simulator, (K+1, K+1), for witness skill 1."""
+    size = len(FACIAL_DISTRIBUTIONS[key])
+    acc = params.accuracy[key]
+    table = np.zeros((size + 1, size + 1))
+    prototype = int(np.argmax(FACIAL_DISTRIBUTIONS[key])) + 1
+    similar, counts = _similar_table(key)
+    for v in range(1, size + 1):
+        wrong = np.zeros(size + 1)
+        if key == "face_tone":
+            for step, p_step in ((1, 0.8), (2, 0.2)):
+                for sign in (-1, 1):
+                    u = v + sign * step
+                    if not 1 <= u <= size:
+                        u = v - sign * step
+                    wrong[min(max(u, 1), size)] += p_step / 2
+        else:
+            for u in similar[v, : counts[v]]:
+                wrong[u] += params.similar_error / counts[v]
+            for u in range(1, size + 1):
+                if u != v:
+                    wrong[u] += (1 - params.similar_error) / (size - 1)
+        if params.prototype_pull:
+            wrong = (1 - params.prototype_pull) * wrong
+            wrong[prototype] += params.prototype_pull
+        table[v] = (1 - acc) * wrong
+        table[v, v] += acc
+    table[0] = 1.0 / size
+    return np.maximum(table, 1e-12)

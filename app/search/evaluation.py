@@ -1,0 +1,254 @@
+"""Top-k evaluation of the ranking methods on simulated witnesses (``python -m app evaluate``).
+
+Protocol, after the thesis's test cases (section 3.3.3.3 "Result and Discussion", section 3.3.3.4
+"Results and discussions"): one simulated gallery of ``persons`` records; for each condition
+(viewed, forensic) ``train_views`` training views per person and ``test_views`` held-out test views
+per person from OTHER simulated witnesses. Each condition is its own experiment, as in the thesis
+(which collected a separate view database per test case): the learned methods are fitted on that
+condition's training views only and every test view is ranked alone; with ``fusion`` the test views
+of each person are also ranked together, as several witnesses of one suspect.
+
+Reported per method and condition:
+- top-1 / top-10 / top-20 / top-30: share of test views whose true person is ranked within the first
+  k (cumulative). The thesis's "top 20" and "top 30" count ranks 11-20 and 21-30 only (section
+  3.3.3.3: "Top 20 and top 30 represents the next 10 records"); its reference row is converted.
+- FN: false negatives, the share of test views whose true person the method could not rank at all
+  (excluded by the query filter; without training views for roughset).
+- kept: mean share of the gallery the method's candidate set keeps (the query's search-space
+  reduction, Figure 3.3.13; 1.0 for a method that ranks everyone).
+- ``oracle`` (evaluation only): the simulator's own likelihood with each person's hidden perceived
+  values (``simulator.oracle_log_likelihood``): an estimate of the best any method could do.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from app import simulator
+from app.search.gallery import EncodedDescription, Gallery, TrainingViews
+from app.search.methods import QueryMethod, RoughSetMethod, WitnessModel
+from app.search.methods.base import Method, Ranking, top_k_order
+
+TOP_K = (1, 10, 20, 30)
+TEST_WITNESS_OFFSET = 1_000_000  # test witnesses are never training witnesses
+
+
+class OracleMethod(Method):
+    """Evaluation only: ranks by the simulator's true likelihood (hidden perceived values known)."""
+
+    name = "oracle"
+    description = "Simulator's own likelihood with the hidden perceived values (a ceiling, evaluation only)."
+
+    def __init__(self, population: simulator.Population, views: simulator.SimulatedViews):
+        self.population, self.views = population, views
+
+    def rank_view(self, i: int, limit: int) -> Ranking:
+        ll = simulator.oracle_log_likelihood(self.population, self.views, i)
+        order = top_k_order([-ll], limit)
+        return Ranking(self.name, order, np.zeros(len(order)), [{} for _ in order], {}, None)
+
+    def rank_views(self, rows: Sequence[int], limit: int) -> Ranking:
+        ll = sum(simulator.oracle_log_likelihood(self.population, self.views, i) for i in rows)
+        order = top_k_order([-ll], limit)
+        return Ranking(self.name, order, np.zeros(len(order)), [{} for _ in order], {}, None)
+
+
+def _method_factories() -> dict[str, Any]:
+    return {
+        "query": lambda: QueryMethod(use_confidence=False),
+        "query_trusted": lambda: QueryMethod(use_confidence=True, name="query_trusted"),
+        "roughset": RoughSetMethod,
+        "witness_model": WitnessModel,
+        "witness_model_dirichlet": lambda: WitnessModel(perception="dirichlet", name="witness_model_dirichlet"),
+        "witness_model_none": lambda: WitnessModel(perception="none", name="witness_model_none"),
+        "oracle": None,
+    }
+
+
+EVALUATION_METHODS: tuple[str, ...] = tuple(_method_factories())
+DEFAULT_METHODS: tuple[str, ...] = ("query", "query_trusted", "roughset", "witness_model", "oracle")
+
+# What the thesis reports (percentages), with where it says it; None = not reported.
+THESIS_REFERENCE: list[dict[str, Any]] = [
+    {"method": "query", "condition": "viewed", "top1": None, "top10": 55.2, "top20": 81.7, "top30": 97.7,
+     "fn": 2.33, "source": "conclusion 3.5 (top 10/20/30 = 55.2/26.5/16 per band, summed here); FN: results text "
+     "(conclusion: 2.3); 240 persons, 5 views"},
+    {"method": "query", "condition": "forensic", "top1": None, "top10": 42.0, "top20": 76.8, "top30": 96.3,
+     "fn": 8.42, "source": "conclusion 3.5 (42/34.8/19.5 per band, summed here); FN 8.42 in the results text but "
+     "3.8 in the conclusion"},
+    {"method": "query+refinements", "condition": "viewed", "top1": None, "top10": 61.6, "top20": None, "top30": None,
+     "fn": 1.42, "source": "conclusion (top 10); FN 1.42 text / 1.4 conclusion"},
+    {"method": "query+refinements", "condition": "forensic", "top1": None, "top10": 56.2, "top20": None,
+     "top30": None, "fn": 4.25, "source": "conclusion (top 10); FN 4.25 text but 2.2 conclusion"},
+    {"method": "roughset", "condition": "viewed", "top1": 60.32, "top10": 92.29, "top20": None, "top30": None,
+     "fn": None, "source": "results text (443 of 480 test views; the setup says 300 persons / 600 test views); "
+     "conclusion says 92.67"},
+    {"method": "roughset", "condition": "forensic", "top1": 47.28, "top10": 89.36, "top20": None, "top30": None,
+     "fn": None, "source": "results text (92.29 - 2.92); conclusion says 73.83"},
+]
+THESIS_INCONSISTENCIES: tuple[str, ...] = (
+    "Query top-30 (cumulative) viewed: 97.7 from the conclusion's bands, 98.58 in section 3.4, 98.6 in 3.4.1.",
+    "Query top-30 forensic: 96.3 from the bands, 95.75 in section 3.4, 97.8 in 3.4.1.",
+    "Query FN forensic: 8.42 (results) vs 3.8 (conclusion); refined: 4.25 vs 2.2.",
+    "Rough set top-10: 92.29 / 89.36 (results) vs 92.67 / 73.83 (conclusion); 480 test views vs the 600 "
+    "(300 x 2) of the set-up.",
+    "The query worked example: 3/7 is 42.86 %, printed as 23.34 %.",
+)
+
+
+@dataclass
+class MethodResult:
+    method: str
+    condition: str
+    fused: bool
+    queries: int
+    top: dict[int, float]  # k -> share of queries with the true person within the first k
+    false_negatives: float
+    kept: float  # mean share of the gallery in the candidate set
+    fit_seconds: float
+    rank_ms: float  # mean wall time per ranking
+
+
+@dataclass
+class EvaluationResult:
+    persons: int
+    train_views: int
+    test_views: int
+    seed: int
+    results: list[MethodResult] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        out = asdict(self)
+        for row in out["results"]:
+            row["top"] = {f"top{k}": v for k, v in row["top"].items()}
+        out["thesis_reference"] = THESIS_REFERENCE
+        out["thesis_inconsistencies"] = list(THESIS_INCONSISTENCIES)
+        out["simulator"] = {"parameters": {c: asdict(p) for c, p in simulator.CONDITIONS.items()},
+                            "shift_probability": simulator.SHIFT_PROBABILITY}
+        return out
+
+    def to_json(self, indent: int | None = 2) -> str:
+        return json.dumps(self.to_dict(), indent=indent)
+
+    def format_table(self) -> str:
+        head = (f"{'method':<26}{'condition':<10}{'n':>5}{'top-1':>8}{'top-10':>8}{'top-20':>8}{'top-30':>8}"
+                f"{'FN':>7}{'kept':>7}{'fit s':>7}{'ms/q':>7}")
+        lines = [f"Simulated gallery: {self.persons} persons, {self.train_views} training + {self.test_views} test "
+                 f"views per person and condition, seed {self.seed} (percentages, cumulative top-k)", head,
+                 "-" * len(head)]
+        for fused in (False, True):
+            rows = [r for r in self.results if r.fused == fused]
+            if not rows:
+                continue
+            if fused:
+                lines.append(f"-- the {self.test_views} test views of each person fused as several witnesses --")
+            for r in sorted(rows, key=lambda r: (r.condition != "viewed", r.method)):
+                lines.append(f"{r.method:<26}{r.condition:<10}{r.queries:>5}"
+                             + "".join(f"{100 * r.top[k]:>8.2f}" for k in TOP_K)
+                             + f"{100 * r.false_negatives:>7.2f}{r.kept:>7.3f}{r.fit_seconds:>7.2f}{r.rank_ms:>7.1f}")
+        lines.append("-- thesis (reported on its own data; top-20/30 made cumulative) --")
+        for ref in THESIS_REFERENCE:
+            cells = "".join(f"{ref[f'top{k}']:>8.2f}" if ref[f"top{k}"] is not None else f"{'-':>8}" for k in TOP_K)
+            fn = f"{ref['fn']:>7.2f}" if ref["fn"] is not None else f"{'-':>7}"
+            lines.append(f"{'thesis ' + ref['method']:<26}{ref['condition']:<10}{'':>5}{cells}{fn}")
+        lines.append("Sources and inconsistencies of the thesis figures:")
+        lines += [f"  {ref['method']} / {ref['condition']}: {ref['source']}" for ref in THESIS_REFERENCE]
+        lines += [f"  {text}" for text in THESIS_INCONSISTENCIES]
+        lines += [f"Note: {note}" for note in self.notes]
+        return "\n".join(lines)
+
+
+def _score(rankings: list[tuple[Ranking, int]], n: int) -> tuple[dict[int, float], float, float]:
+    top = {k: 0 for k in TOP_K}
+    fn = 0
+    kept = 0.0
+    for ranking, truth in rankings:
+        position = ranking.rank_of(truth)
+        for k in TOP_K:
+            top[k] += position is not None and position <= k
+        if not ranking.is_candidate(truth):
+            fn += 1
+        kept += 1.0 if ranking.candidates is None else len(ranking.candidates) / n
+    q = max(len(rankings), 1)
+    return {k: v / q for k, v in top.items()}, fn / q, kept / q
+
+
+def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2, seed: int = 20240,
+                   methods: Sequence[str | Method] | None = None, conditions: Sequence[str] = ("viewed", "forensic"),
+                   fusion: bool = True, limit: int = 30) -> EvaluationResult:
+    """Simulate, fit every method per condition, rank every test view; see the module docstring.
+
+    ``methods``: names from ``EVALUATION_METHODS`` or (unfitted) Method instances; default
+    ``DEFAULT_METHODS``. Deterministic for a given seed.
+    """
+    if persons < 2 or train_views < 0 or test_views < 1:
+        raise ValueError("need persons >= 2, train_views >= 0 and test_views >= 1")
+    factories = _method_factories()
+    wanted = list(methods) if methods is not None else list(DEFAULT_METHODS)
+    for m in wanted:
+        if isinstance(m, str) and m not in factories:
+            raise ValueError(f"unknown method {m!r}; known: {', '.join(factories)}")
+    population = simulator.simulate_population(persons, seed)
+    gallery = population.gallery()
+    result = EvaluationResult(persons, train_views, test_views, seed)
+    for condition in conditions:
+        train = simulator.simulate_views(population, train_views, condition, seed=seed + 1, witness_offset=0)
+        test = simulator.simulate_views(population, test_views, condition, seed=seed + 2,
+                                        witness_offset=TEST_WITNESS_OFFSET)
+        views = train.training_views()
+        test_encoded = test.training_views()
+        descriptions = [test_encoded.description(i) for i in range(len(test))]
+        order = np.argsort(test.person, kind="stable")
+        groups = np.split(order, np.cumsum(np.bincount(test.person, minlength=persons))[:-1])
+        for m in wanted:
+            if m == "oracle":
+                oracle = OracleMethod(population, test)
+                _evaluate(result, "oracle", condition, gallery, None, descriptions, test, groups, fusion, limit,
+                          0.0, oracle)
+                continue
+            method = factories[m]() if isinstance(m, str) else m
+            start = time.perf_counter()
+            method.fit(gallery, views)
+            fit_seconds = time.perf_counter() - start
+            _evaluate(result, method.name, condition, gallery, method, descriptions, test, groups, fusion, limit,
+                      fit_seconds, None)
+    if any(r.method == "oracle" for r in result.results):
+        result.notes.append("oracle = the simulator's likelihood knowing every person's hidden perceived values "
+                            "(witness identity integrated approximately): an estimate of the ceiling.")
+    return result
+
+
+def _evaluate(result: EvaluationResult, name: str, condition: str, gallery: Gallery, method: Method | None,
+              descriptions: list[EncodedDescription], test: simulator.SimulatedViews, groups: list[np.ndarray],
+              fusion: bool, limit: int, fit_seconds: float, oracle: OracleMethod | None) -> None:
+    for fused in ((False, True) if fusion else (False,)):
+        rankings = []
+        start = time.perf_counter()
+        if not fused:
+            for i, d in enumerate(descriptions):
+                ranking = oracle.rank_view(i, limit) if oracle else method.rank(gallery, [d], limit=limit)  # type: ignore[union-attr]
+                rankings.append((ranking, int(test.person[i])))
+        else:
+            for person, rows in enumerate(groups):
+                if len(rows) < 2:
+                    continue
+                ranking = (oracle.rank_views(rows.tolist(), limit) if oracle
+                           else method.rank(gallery, [descriptions[i] for i in rows], limit=limit))  # type: ignore[union-attr]
+                rankings.append((ranking, person))
+        if not rankings:
+            continue
+        elapsed = (time.perf_counter() - start) / len(rankings) * 1000
+        top, fn, kept = _score(rankings, len(gallery))
+        result.results.append(MethodResult(name, condition, fused, len(rankings), top, fn, kept, fit_seconds, elapsed))
+
+
+def training_views_for(population: simulator.Population, per_person: int, condition: str, seed: int) -> TrainingViews:
+    """Convenience for tests and benchmarks: simulated training views in gallery encoding."""
+    return simulator.simulate_views(population, per_person, condition, seed=seed).training_views()
