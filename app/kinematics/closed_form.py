@@ -96,7 +96,8 @@ def _branches(d: np.ndarray, q3: np.ndarray, q5: np.ndarray) -> tuple[np.ndarray
     q[..., 2] = q3[:, None, None]
     q[..., 3] = q4[..., None]
     q[..., 4] = q5[:, None, None]
-    q = wrap(q).reshape(n, 4, 5)
+    q[..., [0, 1, 3]] = wrap(q[..., [0, 1, 3]])  # the fixed yaws stay exactly as given
+    q = q.reshape(n, 4, 5)
     valid = (ok4[:, :, None] & ok2[:, :, None]).repeat(2, axis=2).reshape(n, 4)
     return q, valid
 

@@ -14,13 +14,17 @@ Corrections to the first draft of this file: the RShoulderRoll and RElbowRoll ve
 
 Known doubt, kept on purpose: the generated URDF puts ``r_gripper`` at (57.75, 0, -12.13) mm past the
 wrist, but its own ``nao_arms.xacro``, the left arm (``l_gripper``), the 2014 version of the same file
-and Aldebaran's published HandOffsetZ all say 12.31 mm. The external contract fixes 12.13 mm, so that
+and the HandOffsetZ = 12.31 mm of other NAO kinematics code all say 12.31 mm. The external contract fixes 12.13 mm, so that
 is what ``GRIPPER_OFFSET`` holds; the 0.18 mm difference is below anything the drawing can show.
 
-Thesis DH Table 4.4.1 (upper arm d3 = 10.5 cm, lower arm d5 = 5.595 cm, hand 5.775 cm) differs from
-the URDF chain: it has no 15 mm elbow offset (the lower arm is offset -15 mm in y at the elbow), no
-12.13 mm hand drop, and no shoulder offset (0, -98, 100) mm from the torso, so its end-effector
-differs from the real ``r_gripper`` by up to ~2 cm (see ``tests/kinematics/test_fk.py``).
+Thesis DH Table 4.4.1 (upper arm d3 = 10.5 cm, lower arm d5 = 5.595 cm, hand d6 = 5.775 cm) differs
+from the URDF chain: (1) its last row (alpha5 = +90 deg) turns the hand offset perpendicular to the
+forearm; with alpha5 = 0 the table is exactly the URDF chain minus its offsets, under
+theta = (q1, -q2, q3, -q4, q5) and a base frame 0 with x0 = torso x, z0 = torso y (the
+RShoulderPitch axis); (2) it has no 15 mm elbow offset (the lower arm sits -15 mm in y at the
+elbow) and no 12.13 mm hand drop, which moves the end-effector by up to 2.7 cm (median 2.0 cm over
+random poses); (3) the shoulder offset (0, -98, 100) mm from the torso is left to an unstated
+T_0^torso. See ``tests/kinematics/test_fk.py::test_thesis_dh_table``.
 """
 
 from __future__ import annotations
