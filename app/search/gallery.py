@@ -330,9 +330,9 @@ class TrainingViews:
         object.__setattr__(self, "gender", np.ascontiguousarray(self.gender, dtype=np.int8))
         object.__setattr__(self, "age", np.ascontiguousarray(self.age, dtype=np.int16))
         object.__setattr__(self, "height", np.ascontiguousarray(self.height, dtype=np.float32))
-        object.__setattr__(self, "codes", np.asfortranarray(np.asarray(self.codes, dtype=np.int8).reshape(v, -1)))
+        object.__setattr__(self, "codes", np.asfortranarray(np.asarray(self.codes, dtype=np.int8).reshape(v, len(FACIAL_KEYS))))
         object.__setattr__(self, "confidence",
-                           np.ascontiguousarray(np.asarray(self.confidence, dtype=np.int8).reshape(v, -1)))
+                           np.ascontiguousarray(np.asarray(self.confidence, dtype=np.int8).reshape(v, len(ATTRIBUTE_KEYS))))
         object.__setattr__(self, "condition", np.ascontiguousarray(self.condition, dtype=np.int8))
         object.__setattr__(self, "witness", np.ascontiguousarray(self.witness, dtype=np.int64))
         if self.codes.shape[1] != len(FACIAL_KEYS) or self.confidence.shape[1] != len(ATTRIBUTE_KEYS):

@@ -90,6 +90,7 @@ _GRID = (0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 1e6)  # Dirich
 _PSEUDO = 8.0  # latent model: strength of every shrinkage, in pseudo-observations
 _Q_PRIOR = 0.8  # latent model: prior chance that a face reads as labelled
 _BAND_PSEUDO_VIEWS = 10.0
+_MIN_VARIANCE = 0.25  # (0.5 year or 0.5 cm)^2
 _EM_ITERATIONS = 200
 _EM_TOLERANCE = 1e-7  # relative change of the log-likelihood
 AGE_GRID = np.arange(vocab.AGE.minimum, vocab.AGE.maximum + 1, dtype=np.float64)  # 1 year
@@ -474,7 +475,8 @@ def _fit_interval(key: str, t: np.ndarray, a: np.ndarray, ci: np.ndarray, s: np.
             means = sums[multi] / count[multi]
             sigma_w2 = (squares[multi] - count[multi] * means ** 2).sum() / (count[multi] - 1).sum()
             tau2 = max(0.0, float(np.mean(means ** 2 - sigma_w2 / count[multi])))
-    within = np.maximum(total - tau2, 0.2 * total)
+    # Floor: answers are whole years / rounded centimetres, so no error model is sharper than that.
+    within = np.maximum(np.maximum(total - tau2, 0.2 * total), _MIN_VARIANCE)
     factor2 = np.ones((_N_COND, 3))
     for c in range(_N_COND):
         sel_c = np.ones(len(e), bool) if c == 0 else ci == c

@@ -1,0 +1,48 @@
+import json
+
+import pytest
+
+from app.search.evaluation import THESIS_REFERENCE, TOP_K, run_evaluation
+
+
+@pytest.fixture(scope="module")
+def result():
+    return run_evaluation(persons=40, train_views=3, test_views=2, seed=5,
+                          methods=["query", "witness_model", "oracle"], fusion=True)
+
+
+def test_every_method_condition_and_fusion_is_reported(result):
+    keys = {(r.method, r.condition, r.fused) for r in result.results}
+    assert keys == {(m, c, f) for m in ("query", "witness_model", "oracle") for c in ("viewed", "forensic")
+                    for f in (False, True)}
+    for r in result.results:
+        tops = [r.top[k] for k in TOP_K]
+        assert tops == sorted(tops) and 0 <= tops[0] and tops[-1] <= 1
+        assert r.queries == (40 if r.fused else 80)
+        if r.method == "query":
+            assert r.kept < 1.0  # the filter narrows the search space
+            # whoever the filter dropped cannot be in the list
+            assert r.top[30] <= 1 - r.false_negatives + 1e-9
+        else:
+            assert r.false_negatives == 0 and r.kept == 1.0
+
+
+def test_table_and_json_carry_the_thesis_reference(result):
+    table = result.format_table()
+    assert "thesis roughset" in table and "92.29" in table and "47.28" in table and "2.33" in table
+    data = json.loads(result.to_json())
+    assert data["thesis_reference"] == THESIS_REFERENCE
+    assert {row["method"] for row in data["results"]} == {"query", "witness_model", "oracle"}
+    assert "top10" in data["results"][0]["top"]
+
+
+def test_deterministic_from_the_seed(result):
+    again = run_evaluation(persons=40, train_views=3, test_views=2, seed=5, methods=["query", "witness_model"],
+                           fusion=False)
+    first = {(r.method, r.condition): r.top for r in result.results if not r.fused and r.method != "oracle"}
+    assert {(r.method, r.condition): r.top for r in again.results} == first
+
+
+def test_unknown_method_is_refused():
+    with pytest.raises(ValueError):
+        run_evaluation(persons=10, methods=["magic"])

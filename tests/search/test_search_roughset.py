@@ -1,0 +1,71 @@
+import numpy as np
+import pytest
+
+from app import vocabulary as vocab
+from app.search.gallery import TrainingViews, encode_description
+from app.search.methods.query import QueryMethod
+from app.search.methods.roughset import RoughSetMethod, encode_description as rs_encode, encode_views
+
+pytest.importorskip("app.roughset")
+
+
+@pytest.fixture(scope="module")
+def fitted(small_viewed):
+    method = RoughSetMethod()
+    method.fit(small_viewed.gallery, small_viewed.views)
+    return method
+
+
+def test_encoding_follows_table_3_3_10(make_record):
+    d = encode_description(make_record(gender="M", age=33, height_cm=172.72, nose=None))
+    x = rs_encode(d)
+    assert x.tolist()[:3] == [0, vocab.age_band(33), vocab.height_band(172.72)]
+    assert x[3 + vocab.FACIAL_KEYS.index("nose")] == -1
+    views = TrainingViews.from_descriptions([0], [make_record(gender="F", age=None)])
+    assert encode_views(views)[0, :2].tolist() == [1, -1]
+    assert rs_encode(d, frozenset({"gender"})).tolist() == [0] + [-1] * 9
+
+
+def test_ranks_only_persons_with_training_views(small_viewed):
+    sim = small_viewed
+    keep = sim.views.person >= 20  # persons 0-19 have no training views
+    method = RoughSetMethod()
+    method.fit(sim.gallery, sim.views.select(keep))
+    ranking = method.rank(sim.gallery, sim.test_descriptions[:1], limit=len(sim.gallery))
+    assert ranking.stats["not_rankable"] == 20
+    assert set(ranking.candidates.tolist()) == set(range(20, len(sim.gallery)))
+    assert not set(ranking.indices.tolist()) & set(range(20))
+    assert np.all((ranking.scores >= 0) & (ranking.scores <= 1))
+
+
+def test_beats_query_on_top_10(fitted, small_viewed):
+    assert small_viewed.hit_rate(fitted, 10) > small_viewed.hit_rate(QueryMethod(use_confidence=False), 10)
+
+
+def test_explanations_show_the_voting_rules(fitted, small_viewed):
+    ranking = fitted.rank(small_viewed.gallery, small_viewed.test_descriptions[:1], limit=3)
+    e = ranking.explanations[0]
+    assert e["basis"] in ("rules", "partial", "nearest", "prior")
+    if e["basis"] == "rules":
+        assert e["rules_voting"] > 0 and e["rules"]
+        x = dict(zip(vocab.ATTRIBUTE_KEYS, rs_encode(small_viewed.test_descriptions[0]).tolist()))
+        assert {a for rule in e["rules"] for a in rule["conditions"]} <= set(e["agreed"])
+        for rule in e["rules"]:
+            assert rule["decision"] == int(ranking.indices[0])  # training labels are gallery rows
+            assert all(x[a] == v for a, v in rule["conditions"].items())  # a fired rule matches the answers
+
+
+def test_two_witnesses_fuse_into_one_ranking(fitted, small_viewed):
+    d = small_viewed.test_descriptions
+    ranking = fitted.rank(small_viewed.gallery, [d[0], d[1]], limit=10)
+    assert len(ranking) == 10 and len(set(ranking.indices.tolist())) == 10
+    assert len(ranking.explanations[0]["witnesses"]) == 2
+    shares = [e["rule_vote_share"] for e in ranking.explanations]
+    assert shares == sorted(shares, reverse=True)
+
+
+def test_no_training_views_ranks_nobody(small_viewed):
+    method = RoughSetMethod()
+    method.fit(small_viewed.gallery, TrainingViews.empty())
+    ranking = method.rank(small_viewed.gallery, small_viewed.test_descriptions[:1])
+    assert len(ranking) == 0 and ranking.stats["not_rankable"] == len(small_viewed.gallery)
