@@ -19,7 +19,8 @@ drawn ink is measured against the planned strokes instead, in the board plane, i
 - spurious_contact_s: time in contact while the planned pen tip is more than `clearance` above the
   surface (the pen touching during a pen-up move); missed_contact_s: planned pen-down time without
   contact;
-- pen_down_mm (drawn length), pen_up_mm (pen-tip path in the air), strokes (runs of contact),
+- pen_down_mm (drawn length), pen_up_mm (pen-tip path in the air, lifts included), pen_up_travel_mm
+  (its part along the board, the path planner's pen-up measure), strokes (runs of contact),
   draw_time_s (simulated duration), tracking_max_error_mm (pen tip vs the planned pose's tip, in
   the board plane).
 """
@@ -238,6 +239,7 @@ def drawing_metrics(result: SimulationResult, board: BoardPlacement, trajectory:
     planned_height = board.to_board(result.planned_tip)[:, 2] - result.tip_radius
     pen_down_planned = _planned_pen_down(result.times, trajectory)
     step = np.linalg.norm(np.diff(result.tip, axis=0), axis=1)
+    step_plane = np.linalg.norm(np.diff(result.tip_board[:, :2], axis=0), axis=1)
     in_air = ~(result.contact[1:] & result.contact[:-1])
     drawn_length = sum(float(np.linalg.norm(np.diff(d, axis=0), axis=1).sum()) for d in result.drawn)
     # In the board plane: along the normal the pen is meant to sit press_depth off its target.
@@ -252,6 +254,7 @@ def drawing_metrics(result: SimulationResult, board: BoardPlacement, trajectory:
         "pen_down_mm": drawn_length * 1e3,
         "planned_pen_down_mm": total * 1e3,
         "pen_up_mm": float(step[in_air].sum() * 1e3),
+        "pen_up_travel_mm": float(step_plane[in_air].sum() * 1e3),
         "draw_time_s": trajectory.duration,
         "contact_s": float(result.contact.sum() * dt),
         "spurious_contact_s": float((result.contact & (planned_height > clearance)).sum() * dt),
