@@ -11,13 +11,14 @@ from app.kinematics.nao import LOWER, UPPER
 # Tolerance (m) on the gripper position under which a point counts as reached.
 POSITION_TOLERANCE = 1e-5
 
-# A comfortable drawing posture, the numeric IK's null-space target and the closed form's branch
-# reference: it puts r_gripper at (0.143, -0.093, -0.002) m, the middle of the default board
-# (placement.py), elbow out to the side and forearm across the front. RElbowYaw = 0 and
-# RWristYaw = 0 are also the closed form's fixed values: at RElbowYaw = 0 RShoulderRoll and
-# RElbowRoll are parallel, the planar case thesis section 4.5 assumes, and of the elbow yaws tried
-# (-2..2 rad) it lets the closed form reach the largest share (88 %) of the default drawing square.
+# A comfortable drawing posture: the numeric IK's null-space target (by default only its two yaws
+# are pulled on) and the closed form's branch reference and fixed yaws. It puts r_gripper at
+# (0.143, -0.093, -0.002) m, the middle of the default board (placement.py), elbow out to the side
+# and forearm across the front. RElbowYaw = 0 makes RShoulderRoll and RElbowRoll parallel, the
+# planar case thesis section 4.5 assumes, and of the elbow yaws tried (-2..2 rad) it lets the closed
+# form reach the largest share (88 %) of the default drawing square.
 DRAWING_POSTURE = np.array([0.55, -0.5, 0.0, 1.15, 0.0])
+
 
 @dataclass(frozen=True)
 class IKResult:

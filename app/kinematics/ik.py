@@ -7,14 +7,18 @@ one via point at a time from the previous point's solution. Here the same Newton
   the stretched arm and for targets out of reach, and vanishes at convergence (a constant lambda
   would bias the answer by ~lambda^2 / sigma per radian of posture pull);
 * the two redundant freedoms (3 equations, 5 joints) are spent on a posture term: each step is
-  dq = d + W J^T (J W J^T + lambda^2 I)^-1 (e - J d), d = g (posture - q), the minimum-deviation
-  step whose fixed points are the constrained minima of |q - posture|^2 on FK(q) = target;
+  dq = d + W J^T (J W J^T + lambda^2 I)^-1 (e - J d), d = g C (posture - q), the minimum-deviation
+  step whose fixed points are the constrained minima of (q - posture)^T C (q - posture) on
+  FK(q) = target; by default C weights only RElbowYaw and RWristYaw (``POSTURE_WEIGHTS``), so
+  wherever the closed form of section 4.5 solves a point, that solution is the numeric answer too;
 * joint limits are active constraints: a joint at a limit whose free step would push it outward is
   locked for that step (its weight set to 0, the other joints take over the task), every step is
   clamped to the limits and capped at ``MAX_STEP`` rad;
-* a step that makes the error worse (beyond ``MERIT_ALLOWANCE``) is backtracked; an accepted step
-  that still raises the error halves the point's posture gain g (the pull overshoots along the
-  curved null space near the limits);
+* the posture pull is capped at ``POSTURE_STEP_CAP`` rad per iteration; a step that makes the error
+  worse (beyond ``MERIT_ALLOWANCE``) is backtracked; an accepted step that still raises the error
+  shrinks the point's posture gain g by ``RISE_FACTOR``, and one that reverses the previous step
+  halves it and itself (the pull overshoots along the curved null space near the limits, e.g. with
+  RElbowRoll at full bend);
 * every point of a path is solved at once (vectorised over the batch), seeded from the closed-form
   3-DOF solution of section 4.5 at the posture's RElbowYaw/RWristYaw (exact wherever those two
   suffice), or at other yaw pairs where it does not; points still missed get a multi-start rescue;
@@ -39,7 +43,16 @@ from app.kinematics.nao import GRIPPER_OFFSET, LOWER, RIGHT_ARM, UPPER
 DAMPING = 1e-6  # m, floor of lambda
 DAMPING_CAP = 0.01  # m: far from the target lambda stops growing, or out-of-reach points crawl
 MAX_STEP = 0.5  # rad, largest joint change per iteration
-POSTURE_GAIN = 1.0  # full Newton step toward the posture in the null space
+# The posture term pulls on RElbowYaw and RWristYaw only: the redundancy of a position-only task is
+# two-dimensional and these two parametrise it, so the shoulder joints and RElbowRoll follow from the
+# target. Where the closed form (section 4.5, yaws fixed at the posture's) has a solution, it is then
+# the numeric answer too, reached at iteration 0; elsewhere the yaws move only as far as the target
+# needs, continuously. That matches the thesis's finding (Figs. 4.4.6-4.4.9) that RElbowYaw and
+# RWristYaw stay almost constant while drawing.
+POSTURE_WEIGHTS = np.array([0.0, 0.0, 1.0, 0.0, 1.0])
+POSTURE_GAIN = 1.0  # full Newton step toward the posture in the null space ...
+POSTURE_STEP_CAP = 0.25  # ... but at most this many rad per iteration: a long pull along the curved
+# null space throws the gripper off by millimetres and the pass then crawls back
 # A step that raises the position error above max(previous error, MERIT_ALLOWANCE) is backtracked
 # by BACKTRACK, down to MIN_ALPHA. The allowance lets the posture term's curvature error (corrected
 # by the next step) through; without backtracking the step cycles against the RElbowRoll limit at
@@ -48,6 +61,7 @@ MERIT_ALLOWANCE = 1e-3  # m
 BACKTRACK = 0.25
 MIN_ALPHA = 1e-3
 MAX_ITERATIONS = 100
+RISE_FACTOR = 0.8  # posture gain factor after an accepted step that still raised the error
 # A reached point stops once its posture step is below POSTURE_TOLERANCE rad, or after
 # POSTURE_ITERATIONS (near the limits the posture converges slowly and a few stragglers would
 # set the whole batch's iteration count).
@@ -57,7 +71,11 @@ POSTURE_ITERATIONS = 25
 # error falls by less than STALL_GAIN m in an iteration (out-of-reach targets converge only linearly).
 STALL_STEP = 1e-9
 STALL_GAIN = 1e-9
-# (RElbowYaw, RWristYaw) pairs of the extra closed-form seeds for points the default pair misses.
+# Extra closed-form seeds where the posture's (RElbowYaw, RWristYaw) pair misses: first a few pairs
+# near the posture's (offsets below; on the default board +1 rad of wrist yaw, which swings the
+# 12 mm hand drop, is what the near edge needs), then, in the rescue, a grid over the whole range.
+NEAR_YAW_OFFSETS = np.array([(0.0, 1.0), (0.0, -1.0), (0.5, 1.0), (-0.5, 1.0), (0.5, -1.0), (-0.5, -1.0),
+                             (0.5, 0.0), (-0.5, 0.0)])
 SEED_YAWS = np.array([(y3, y5) for y3 in np.linspace(-2.0, 2.0, 9) for y5 in (0.0, -1.0, 1.0)])
 RESCUE_ITERATIONS = 25  # per start of the pure Levenberg-Marquardt rescue of far misses
 NEAR_MISS = 0.01  # m, misses closer than this get the full iteration budget in the rescue
@@ -96,14 +114,15 @@ def _step(J: np.ndarray, e: np.ndarray, d: np.ndarray, w: np.ndarray, lam2: np.n
 
 
 def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, tolerance: float,
-            max_iterations, weights: np.ndarray, posture_gain: float = POSTURE_GAIN,
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            max_iterations, weights: np.ndarray, posture_weights: np.ndarray = None,
+            posture_gain: float = POSTURE_GAIN) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Batched iteration. target (n, 3), q0 (n, 5), posture (n, 5) -> angles, error, iterations.
 
     ``max_iterations`` may be one budget per point. A point that ends outside the tolerance but
     was within it at some iterate returns that iterate.
     """
     n = len(q0)
+    pw = (POSTURE_WEIGHTS if posture_weights is None else np.asarray(posture_weights, float))[:, None]
     q = np.clip(q0, LOWER, UPPER).T.copy()  # (5, n) trial angles, joint-major rows
     q_acc = q.copy()  # last accepted angles
     dq_acc = np.zeros_like(q)  # the step taken from them
@@ -130,13 +149,14 @@ def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, toleranc
         worse = (e2 > prev) & (e2 > allowance2)
         back = worse & (alpha[active] > MIN_ALPHA)
         ok = ~worse
-        gain_q[active[ok & (e2 > prev) & (e2 > tol2)]] *= 0.5
+        gain_q[active[ok & (e2 > prev) & (e2 > tol2)]] *= RISE_FACTOR
         feas = e2 <= tol2
         q_feas[:, active[feas]] = qa[:, feas]
         e2_feas[active[feas]] = e2[feas]
 
         J = np.array(Jl)
-        d = gain_q[active] * (rest[:, active] - qa)
+        d = gain_q[active] * pw * (rest[:, active] - qa)
+        d *= np.minimum(1.0, POSTURE_STEP_CAP / np.maximum(np.abs(d).max(axis=0), 1e-300))
         wa = w_full[:, : len(active)]
         lam2 = np.minimum(e2, DAMPING_CAP**2) + DAMPING**2
         dq = _step(J, e, d, wa, lam2)
@@ -153,7 +173,8 @@ def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, toleranc
         # space (RElbowRoll locked at full bend); halve the posture pull and the step.
         prev_dq = dq_acc[:, active]
         dot = np.einsum("in,in->n", dq, prev_dq)
-        flip = ok & (dot < -0.5 * np.sqrt(np.einsum("in,in->n", dq, dq) * np.einsum("in,in->n", prev_dq, prev_dq)))
+        norms = np.einsum("in,in->n", dq, dq) * np.einsum("in,in->n", prev_dq, prev_dq)
+        flip = ok & (dot < -0.5 * np.sqrt(norms))
         gain_q[active[flip]] *= 0.5
         drop = np.sqrt(prev) - np.sqrt(e2)  # error decrease since the last accepted iterate
         last = budget[active] <= it
@@ -191,11 +212,18 @@ def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, toleranc
     return q.T, np.sqrt(err2), iterations
 
 
-def _closed_form_seeds(points: np.ndarray, posture: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Closed-form solutions at every ``SEED_YAWS`` pair: (m, k, 5) angles, (m, k) exact, (m, k) error."""
-    m, k = len(points), len(SEED_YAWS)
+def _closed_form_seeds(points: np.ndarray, posture: np.ndarray, yaw_pairs: np.ndarray | None = None,
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Closed-form solutions at every yaw pair, (m, k, 2) or (k, 2) (default ``SEED_YAWS``).
+
+    Returns (m, k, 5) angles, (m, k) exact, (m, k) residuals.
+    """
+    m = len(points)
+    pairs = np.broadcast_to(SEED_YAWS if yaw_pairs is None else yaw_pairs, (m,) + np.shape(
+        SEED_YAWS if yaw_pairs is None else yaw_pairs)[-2:])
+    k = pairs.shape[1]
     p = np.repeat(points, k, axis=0)
-    yaws = np.tile(SEED_YAWS, (m, 1))
+    yaws = np.clip(pairs.reshape(-1, 2), LOWER[[2, 4]], UPPER[[2, 4]])
     angles, found = closed_form(p, yaws[:, 0], yaws[:, 1], np.repeat(posture, k, axis=0))
     (px, py, pz), _ = fk_components(*angles.T, jacobian=False)
     error = np.sqrt((px - p[:, 0]) ** 2 + (py - p[:, 1]) ** 2 + (pz - p[:, 2]) ** 2)
@@ -215,15 +243,17 @@ def _default_seeds(points: np.ndarray, posture: np.ndarray) -> np.ndarray:
     seeds, found = closed_form(points, q3, q5, posture)
     miss = np.flatnonzero(~found)
     if len(miss):
-        cand, exact, _ = _closed_form_seeds(points[miss], posture[miss])
+        near = posture[miss][:, None, [2, 4]] + NEAR_YAW_OFFSETS  # (m, k, 2)
+        cand, exact, _ = _closed_form_seeds(points[miss], posture[miss], near)
         some = exact.any(axis=1)
         seeds[miss[some]] = _nearest(cand[some], exact[some], posture[miss[some]])
     return seeds
 
 
-def _solve(points, seeds, posture, tolerance, max_iterations, weights):
+def _solve(points, seeds, posture, tolerance, max_iterations, weights, posture_weights):
     """Posture-regularised pass from ``seeds``; points it misses get a multi-start rescue."""
-    kw = dict(tolerance=tolerance, max_iterations=max_iterations, weights=weights)
+    kw = dict(tolerance=tolerance, max_iterations=max_iterations, weights=weights,
+              posture_weights=posture_weights)
     q, err, iters = _newton(points, seeds, posture, **kw)
     beyond = np.linalg.norm(points - _SHOULDER, axis=1) > MAX_REACH + tolerance
     miss = np.flatnonzero((err > tolerance) & ~beyond)
@@ -268,7 +298,7 @@ def _rescue(points, q, err, posture, **kw):
     return q, err, extra
 
 
-def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None,
+def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None, posture_weights=None,
              tolerance: float = POSITION_TOLERANCE, max_iterations: int = MAX_ITERATIONS,
              weights=None) -> IKResult:
     """Joint angles putting ``r_gripper`` on each of ``points`` (N, 3) or (3,), torso frame, metres.
@@ -279,6 +309,8 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None,
     warm_start: treat ``points`` as an ordered path and keep the solution continuous along it:
         a point whose solution jumps away from its predecessor's is re-solved from the predecessor.
     posture: (5,) or (N, 5) null-space target (default ``DRAWING_POSTURE``).
+    posture_weights: (5,) how hard each joint is pulled toward it (default ``POSTURE_WEIGHTS``,
+        the two yaws only).
     weights: (5,) relative joint mobilities in the step (default all 1; 0 freezes a joint).
     Returns an ``IKResult``; ``iterations`` counts every iteration spent on a point, rescue included.
     """
@@ -286,8 +318,10 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None,
     n = len(p)
     rest = np.broadcast_to(DRAWING_POSTURE if posture is None else np.asarray(posture, float), (n, 5))
     w = np.ones(5) if weights is None else np.asarray(weights, dtype=float)
-    if w.shape != (5,) or np.any(w < 0):
-        raise ValueError("weights must be 5 non-negative numbers")
+    pw = POSTURE_WEIGHTS if posture_weights is None else np.asarray(posture_weights, dtype=float)
+    for name, arr in (("weights", w), ("posture_weights", pw)):
+        if arr.shape != (5,) or np.any(arr < 0):
+            raise ValueError(f"{name} must be 5 non-negative numbers")
 
     if seed is None or (warm_start and np.shape(seed) == (5,)):
         start = _default_seeds(p, rest)
@@ -302,9 +336,9 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None,
         else:
             raise ValueError(f"seed must have shape (5,) or ({n}, 5), got {s.shape}")
 
-    q, err, iters = _solve(p, start, rest, tolerance, max_iterations, w)
+    q, err, iters = _solve(p, start, rest, tolerance, max_iterations, w, pw)
     if warm_start and n > 1:
-        q, err, iters = _keep_continuity(p, q, err, iters, rest, tolerance, max_iterations, w)
+        q, err, iters = _keep_continuity(p, q, err, iters, rest, (tolerance, max_iterations, w, pw))
     reachable = err <= tolerance
     if single:
         return IKResult(q[0], err[0], reachable[0], iters[0])
@@ -318,7 +352,7 @@ def _jumps(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     return np.flatnonzero(dq > JUMP_BASE + JUMP_PER_METRE * dp) + 1
 
 
-def _keep_continuity(p, q, err, iters, rest, tolerance, max_iterations, w):
+def _keep_continuity(p, q, err, iters, rest, settings):
     """Re-solve, in path order, each point that jumps from its predecessor, seeded by it."""
     q, err, iters = q.copy(), err.copy(), iters.copy()
     jumps = _jumps(p, q)
@@ -327,8 +361,8 @@ def _keep_continuity(p, q, err, iters, rest, tolerance, max_iterations, w):
         # Walk forward from i, warm-starting each point from the previous one, until the fresh
         # solution agrees with the batch one again (or the path ends).
         while i < len(p):
-            qi, ei, ni = _solve(p[i:i + 1], q[i - 1:i], rest[i:i + 1], tolerance, max_iterations, w)
-            if not (ei[0] <= tolerance or ei[0] <= err[i]):
+            qi, ei, ni = _solve(p[i:i + 1], q[i - 1:i], rest[i:i + 1], *settings)
+            if not (ei[0] <= settings[0] or ei[0] <= err[i]):
                 break  # the predecessor's branch cannot reach this point: keep the batch answer
             same = np.abs(qi[0] - q[i]).max() < 1e-3
             q[i], err[i], iters[i] = qi[0], ei[0], iters[i] + ni[0]

@@ -14,8 +14,9 @@ Corrections to the first draft of this file: the RShoulderRoll and RElbowRoll ve
 
 Known doubt, kept on purpose: the generated URDF puts ``r_gripper`` at (57.75, 0, -12.13) mm past the
 wrist, but its own ``nao_arms.xacro``, the left arm (``l_gripper``), the 2014 version of the same file
-and the HandOffsetZ = 12.31 mm of other NAO kinematics code all say 12.31 mm. The external contract fixes 12.13 mm, so that
-is what ``GRIPPER_OFFSET`` holds; the 0.18 mm difference is below anything the drawing can show.
+and the HandOffsetZ constant of other NAO kinematics code all say 12.31 mm. The external contract
+fixes 12.13 mm, so that is what ``GRIPPER_OFFSET`` holds; the 0.18 mm difference is below anything
+the drawing can show.
 
 Thesis DH Table 4.4.1 (upper arm d3 = 10.5 cm, lower arm d5 = 5.595 cm, hand d6 = 5.775 cm) differs
 from the URDF chain: (1) its last row (alpha5 = +90 deg) turns the hand offset perpendicular to the

@@ -71,7 +71,8 @@ class Board:
     def to_torso(self, uv) -> np.ndarray:
         """Board-plane points (N, 2) in metres -> torso-frame points (N, 3)."""
         uv = np.atleast_2d(np.asarray(uv, dtype=float))
-        return np.asarray(self.origin) + uv[:, :1] * np.asarray(self.x_axis) + uv[:, 1:2] * np.asarray(self.y_axis)
+        x, y = np.asarray(self.x_axis), np.asarray(self.y_axis)
+        return np.asarray(self.origin) + uv[:, :1] * x + uv[:, 1:2] * y
 
     def to_board(self, points) -> np.ndarray:
         """Torso-frame points (N, 3) -> their projections on the board, (N, 2) metres."""

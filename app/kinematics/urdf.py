@@ -14,7 +14,8 @@ def _inertial(mass: float, com, inertia) -> str:
     ixx, ixy, ixz, iyy, iyz, izz = inertia
     return (f'    <inertial>\n      <mass value="{mass!r}"/>\n'
             f'      <origin rpy="0 0 0" xyz="{com[0]!r} {com[1]!r} {com[2]!r}"/>\n'
-            f'      <inertia ixx="{ixx!r}" ixy="{ixy!r}" ixz="{ixz!r}" iyy="{iyy!r}" iyz="{iyz!r}" izz="{izz!r}"/>\n'
+            f'      <inertia ixx="{ixx!r}" ixy="{ixy!r}" ixz="{ixz!r}" '
+            f'iyy="{iyy!r}" iyz="{iyz!r}" izz="{izz!r}"/>\n'
             '    </inertial>\n')
 
 
@@ -35,7 +36,9 @@ def right_arm_urdf() -> str:
         parent = j.child_link
     gx, gy, gz = GRIPPER_OFFSET
     out.append(f'  <joint name="r_gripper_joint" type="fixed">\n    <parent link="{parent}"/>\n'
-               f'    <child link="r_gripper"/>\n    <origin rpy="0 0 0" xyz="{gx!r} {gy!r} {gz!r}"/>\n  </joint>\n')
-    out += ['  <link name="r_gripper">\n', _inertial(GRIPPER_MASS, (0.0, 0.0, 0.0), (1.1e-09, 0, 0, 1.1e-09, 0, 1.1e-09)),
+               f'    <child link="r_gripper"/>\n    <origin rpy="0 0 0" xyz="{gx!r} {gy!r} {gz!r}"/>\n'
+               '  </joint>\n')
+    tiny = (1.1e-09, 0, 0, 1.1e-09, 0, 1.1e-09)  # the URDF's placeholder inertia of r_gripper
+    out += ['  <link name="r_gripper">\n', _inertial(GRIPPER_MASS, (0.0, 0.0, 0.0), tiny),
             '  </link>\n</robot>\n']
     return "".join(out)

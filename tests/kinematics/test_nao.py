@@ -29,7 +29,8 @@ def test_joint_order_is_the_contract_order():
 def test_joint_matches_urdf(joint):
     origin, axis, lower, upper, velocity, effort, mass = URDF[joint.name]
     assert joint.parent_offset == pytest.approx(origin) and joint.axis == axis
-    assert (joint.lower, joint.upper, joint.velocity, joint.effort) == pytest.approx((lower, upper, velocity, effort))
+    limits = (joint.lower, joint.upper, joint.velocity, joint.effort)
+    assert limits == pytest.approx((lower, upper, velocity, effort))
     assert joint.child_mass == pytest.approx(mass)
     inertia = joint.inertia_matrix
     np.testing.assert_allclose(inertia, inertia.T)

@@ -82,3 +82,18 @@ def test_region_and_out_of_reach_board():
         place_drawing((1.0, 1.0), board=Board.table(-0.5))  # 60 cm below the shoulder
     with pytest.raises(ValueError):
         place_drawing((0.0, 0.0))
+
+
+# Thesis Table 4.3.1, NAO end-effector points (cm), all 16 rows.
+THESIS_POINTS = np.array([
+    [13.43, -6.05, 31.73], [13.41, -7.11, 31.69], [13.26, -8.13, 31.73], [13.08, -9.11, 31.72],
+    [13.16, -10.24, 31.67], [12.97, -17.02, 31.65], [13.19, -16.05, 31.65], [13.39, -15.28, 31.65],
+    [13.49, -14.33, 31.64], [13.69, -13.33, 31.61], [15.95, -6.77, 31.39], [15.79, -7.76, 31.50],
+    [15.55, -8.90, 31.54], [15.38, -9.80, 31.56], [15.26, -10.72, 31.57], [18.53, -7.13, 31.70]]) / 100
+
+
+def test_thesis_points_are_not_torso_frame_but_fit_a_table_at_torso_height():
+    assert not solve_ik(THESIS_POINTS, warm_start=False).reachable.any()  # 26-27 cm from the shoulder
+    lowered = THESIS_POINTS - [0.0, 0.0, 0.317]  # FRAME_ROBOT -> torso, NAO in StandInit
+    assert solve_ik(lowered, warm_start=False).reachable.all()
+    assert np.all(np.abs(lowered[:, 2] - DEFAULT_BOARD.origin[2]) < 0.005)
