@@ -52,7 +52,8 @@ def composite(description: dict[str, object]) -> Composite:
         else:
             codes[key] = int(value)  # type: ignore[arg-type]
     face_type = codes["face_type"]
-    features = {key: feature_strokes(key, codes[key], face_type, codes["special_mark"])  # type: ignore[arg-type]
+    mark = codes["special_mark"]
+    features = {key: feature_strokes(key, codes[key], face_type, mark)  # type: ignore[arg-type]
                 for key in FEATURE_ORDER}
     return Composite(features={k: [s.copy() for s in v] for k, v in features.items()}, codes=codes,
                      used_defaults=used_defaults)
@@ -64,7 +65,8 @@ def composite_strokes(description: dict[str, object]) -> tuple[list[Stroke], dic
     return result.strokes, result.used_defaults
 
 
-def composite_svg(description: dict[str, object], *, width_mm: float = 200.0, title: str | None = None) -> str:
+def composite_svg(description: dict[str, object], *, width_mm: float = 200.0,
+                  title: str | None = None) -> str:
     """The composite as a standalone SVG ``width_mm`` wide (height keeps the 200 x 260 frame)."""
     result = composite(description)
     height_mm = width_mm * FRAME_HEIGHT / FRAME_WIDTH

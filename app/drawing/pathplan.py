@@ -6,12 +6,16 @@ Steps (each optional by its tolerance):
 3. order: greedy nearest neighbour from ``start``, free to enter a stroke at either end (a flip),
    and to enter a closed stroke at any of its vertices (the loop is rotated);
 4. improve the order by 2-opt moves (reverse a run of strokes, flipping each one) and or-opt moves
-   (move one stroke elsewhere, either way round), until no move helps or ``time_limit_s`` runs out.
-   Both only ever accept a move that shortens the pen-up travel, so the result is never worse than
-   the greedy order; a closed loop is finally re-entered at its best vertex for its neighbours.
+   (move a run of 1-3 strokes elsewhere, either way round), until no move helps or ``time_limit_s``
+   runs out. Only moves that shorten the pen-up travel are accepted, so the result is never worse
+   than the greedy order. Then each closed loop is re-entered at its best vertex for its
+   neighbours, and the moves are tried again (a few rounds, within the time limit);
+5. iterated local search: up to ``kicks`` times, perturb the best order by a double bridge
+   (swap two middle runs), search again, keep the result only if it is shorter.
 
 Pen-up length counts the move from ``start`` to the first stroke and between strokes (not a return
-to ``start``). vpype's ``pen_up_length`` counts only between strokes; both figures are in PlanStats.
+to ``start``). vpype's ``pen_up_length`` counts only between strokes; both figures are in PlanStats,
+and ``start=None`` plans for that measure (the first stroke is free).
 The thesis (ch. 4) draws the boundary points in image order and does not plan the pen path.
 """
 
@@ -52,10 +56,13 @@ class PlanResult:
     seconds: float
 
 
-def stats(strokes: Sequence[Stroke], start: Sequence[float] = (0.0, 0.0)) -> PlanStats:
+def stats(strokes: Sequence[Stroke], start: Sequence[float] | None = (0.0, 0.0)) -> PlanStats:
+    """Counts and lengths of strokes drawn in the given order; ``start=None``: no move to the first."""
     strokes = [np.asarray(s, float) for s in strokes if len(s)]
     between = sum(float(np.hypot(*(b[0] - a[-1]))) for a, b in zip(strokes[:-1], strokes[1:]))
-    first = float(np.hypot(*(strokes[0][0] - np.asarray(start, float)))) if strokes else 0.0
+    first = 0.0
+    if strokes and start is not None:
+        first = float(np.hypot(*(strokes[0][0] - np.asarray(start, float))))
     return PlanStats(strokes=len(strokes), points=sum(len(s) for s in strokes),
                      pen_down=sum(stroke_length(s) for s in strokes), pen_up=first + between,
                      pen_up_between=between)
@@ -121,7 +128,9 @@ def merge_strokes(strokes: list[Stroke], tol: float) -> tuple[list[Stroke], int,
         used[i] = True
         grid.remove(i)
         chain = [strokes[i]]
-        closed = lambda: np.hypot(*(chain[-1][-1] - chain[0][0])) <= tol and sum(map(len, chain)) > 2  # noqa: E731
+
+        def closed() -> bool:
+            return bool(np.hypot(*(chain[-1][-1] - chain[0][0])) <= tol) and sum(map(len, chain)) > 2
         # extend forward from the chain's end, then backward from its start
         while not closed():
             hit = grid.nearest(chain[-1][-1])
@@ -177,7 +186,8 @@ def greedy_order(strokes: list[Stroke], start, closed_tol: float) -> tuple[list[
     loop_offsets = np.cumsum([0] + [len(p) for p in loop_points])
     all_loop_points = np.vstack(loop_points) if loop_points else np.zeros((0, 2))
     remaining = np.ones(n, dtype=bool)
-    pos = np.asarray(start, float)
+    # a free start begins at the endpoint nearest the drawing's top-left corner
+    pos = np.vstack([starts, ends]).min(axis=0) if start is None else np.asarray(start, float)
     order: list[Stroke] = []
     flipped: list[bool] = []
     rotations = 0
@@ -218,14 +228,15 @@ def greedy_order(strokes: list[Stroke], start, closed_tol: float) -> tuple[list[
 # 4. 2-opt and or-opt on the order (pen-up edges only; pen-down length never changes)
 # ---------------------------------------------------------------------------------------------
 
-def _pen_up(entry: np.ndarray, exit_: np.ndarray, start: np.ndarray) -> float:
-    prev = np.vstack([start, exit_[:-1]])
-    return float(np.hypot(*(entry - prev).T).sum())
+def _dist(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Euclidean distance along the last axis; a NaN point (free start, past the end) costs nothing."""
+    diff = a - b
+    return np.fmax(np.hypot(diff[..., 0], diff[..., 1]), 0.0)  # fmax turns NaN into 0
 
 
 def improve_order(strokes: list[Stroke], start, *, time_limit_s: float = 2.0,
                   max_passes: int = 50) -> tuple[list[Stroke], int, np.ndarray, np.ndarray]:
-    """2-opt with flips and or-opt with flips.
+    """2-opt with flips and or-opt with flips. ``start=None`` leaves the first pen-down point free.
 
     Returns (strokes, accepted moves, order, reversed): the new sequence as indices into the given
     one, and which of them now run backwards.
@@ -233,7 +244,8 @@ def improve_order(strokes: list[Stroke], start, *, time_limit_s: float = 2.0,
     n = len(strokes)
     if n < 2:
         return list(strokes), 0, np.arange(n), np.zeros(n, dtype=bool)
-    start = np.asarray(start, float)
+    start = np.full(2, np.nan) if start is None else np.asarray(start, float)
+    end_marker = np.full((1, 2), np.nan)
     order = np.arange(n)
     reversed_ = np.zeros(n, dtype=bool)
     first = np.array([s[0] for s in strokes])
@@ -249,57 +261,58 @@ def improve_order(strokes: list[Stroke], start, *, time_limit_s: float = 2.0,
 
     for _ in range(max_passes):
         improved = False
-        # --- 2-opt: reverse order[i..j] and flip each stroke in it
+        # --- 2-opt: reverse order[i..j] and flip each stroke in it; only the two joining moves change
         entry, exit_ = endpoints()
         for i in range(n):
             if time.perf_counter() > deadline:
                 break
             a = start if i == 0 else exit_[i - 1]
-            j = np.arange(i, n)
-            nxt = np.vstack([entry[i + 1:], np.full((1, 2), np.nan)])
-            old_next = np.hypot(*(exit_[i:] - nxt).T)
-            new_next = np.hypot(*(entry[i] - nxt).T)
-            old_next[-1] = new_next[-1] = 0.0
-            delta = (np.hypot(*(exit_[i:] - a).T) + new_next) - (np.hypot(*(entry[i] - a)) + old_next)
+            nxt = np.vstack([entry[i + 1:], end_marker])
+            new = _dist(exit_[i:], a) + _dist(entry[i], nxt)
+            delta = new - (_dist(entry[i], a) + _dist(exit_[i:], nxt))
             k = int(np.argmin(delta))
             if delta[k] < -eps:
-                jj = j[k]
-                order[i:jj + 1] = order[i:jj + 1][::-1].copy()
-                reversed_[i:jj + 1] = ~reversed_[i:jj + 1][::-1]
+                j = i + k
+                order[i:j + 1] = order[i:j + 1][::-1].copy()
+                reversed_[i:j + 1] = ~reversed_[i:j + 1][::-1]
                 entry, exit_ = endpoints()
                 moves += 1
                 improved = True
-        # --- or-opt: take one stroke out and put it back elsewhere, either way round
-        for i in range(n):
-            if time.perf_counter() > deadline:
-                break
-            entry, exit_ = endpoints()
-            prev = start if i == 0 else exit_[i - 1]
-            nxt = entry[i + 1] if i + 1 < n else None
-            removed_gain = np.hypot(*(entry[i] - prev)) + (np.hypot(*(nxt - exit_[i])) if nxt is not None else 0)
-            bridge = np.hypot(*(nxt - prev)) if nxt is not None else 0.0
-            gain = removed_gain - bridge
-            # candidate gaps between positions p-1 and p in the sequence without i
-            keep = np.r_[0:i, i + 1:n]
-            e_in, x_out = entry[keep], exit_[keep]
-            before = np.vstack([start, x_out])            # exit before gap g (g = 0..n-1)
-            after = np.vstack([e_in, np.full((1, 2), np.nan)])
-            gap_old = np.hypot(*(after - before).T)
-            gap_old[-1] = 0.0
-            best = None
-            for flip in (False, True):
-                s_in, s_out = (exit_[i], entry[i]) if flip else (entry[i], exit_[i])
-                cost = np.hypot(*(before - s_in).T) + np.hypot(*(after - s_out).T)
-                cost[-1] = np.hypot(*(before[-1] - s_in))
-                delta = cost - gap_old - gain
-                g = int(np.argmin(delta))
-                if delta[g] < -eps and (best is None or delta[g] < best[0]):
-                    best = (float(delta[g]), g, flip)
-            if best is not None:
+        # --- or-opt: take a run of 1-3 strokes out and put it back elsewhere, either way round
+        entry, exit_ = endpoints()
+        for length in (1, 2, 3):
+            i = 0
+            while i + length <= n:
+                if time.perf_counter() > deadline:
+                    break
+                run_in, run_out = entry[i], exit_[i + length - 1]
+                prev = start if i == 0 else exit_[i - 1]
+                nxt = entry[i + length] if i + length < n else end_marker[0]
+                gain = _dist(run_in, prev) + _dist(nxt, run_out) - _dist(nxt, prev)
+                # the gaps of the sequence without the run: insert before its element g (last g: at the end)
+                keep = np.r_[0:i, i + length:n]
+                before = np.vstack([start, exit_[keep]])
+                after = np.vstack([entry[keep], end_marker])
+                gap_old = _dist(after, before)
+                best = None
+                for flip in (False, True):
+                    s_in, s_out = (run_out, run_in) if flip else (run_in, run_out)
+                    delta = _dist(before, s_in) + _dist(after, s_out) - gap_old - gain
+                    g = int(np.argmin(delta))
+                    if delta[g] < -eps and (best is None or delta[g] < best[0]):
+                        best = (float(delta[g]), g, flip)
+                if best is None:
+                    i += 1
+                    continue
                 _, g, flip = best
-                item, rev = order[i], reversed_[i] ^ flip
-                order = np.insert(np.delete(order, i), g, item)
-                reversed_ = np.insert(np.delete(reversed_, i), g, rev)
+                items, revs = order[i:i + length].copy(), reversed_[i:i + length].copy()
+                if flip:  # the run drawn backwards: reverse its order and flip each stroke
+                    items, revs = items[::-1], ~revs[::-1]
+                taken = np.s_[i:i + length]
+                rest_order, rest_rev = np.delete(order, taken), np.delete(reversed_, taken)
+                order = np.concatenate([rest_order[:g], items, rest_order[g:]])
+                reversed_ = np.concatenate([rest_rev[:g], revs, rest_rev[g:]])
+                entry, exit_ = endpoints()
                 moves += 1
                 improved = True
         if not improved or time.perf_counter() > deadline:
@@ -314,9 +327,12 @@ def _reenter_loops(strokes: list[Stroke], start, closed_tol: float) -> int:
     for i, s in enumerate(strokes):
         if not _is_closed(s, closed_tol):
             continue
-        prev = np.asarray(start, float) if i == 0 else strokes[i - 1][-1]
+        if i:
+            prev = strokes[i - 1][-1]
+        else:
+            prev = np.full(2, np.nan) if start is None else np.asarray(start, float)
         ring = s[:-1]
-        cost = np.hypot(*(ring - prev).T)
+        cost = _dist(ring, prev)
         if i + 1 < len(strokes):
             cost = cost + np.hypot(*(ring - strokes[i + 1][0]).T)
         k = int(np.argmin(cost))
@@ -326,9 +342,35 @@ def _reenter_loops(strokes: list[Stroke], start, closed_tol: float) -> int:
     return rotations
 
 
+def _local_search(ordered: list[Stroke], flipped: list[bool], start, closed_tol: float,
+                  deadline: float) -> tuple[list[Stroke], list[bool], int, int]:
+    """2-opt / or-opt to a local optimum, re-entering loops between rounds.
+
+    Returns (strokes, flipped, moves, rotations).
+    """
+    moves = rotations = 0
+    for _ in range(4):  # re-entering loops changes their endpoints: improve again until stable
+        ordered, round_moves, order, reversed_ = improve_order(
+            ordered, start, time_limit_s=max(deadline - time.perf_counter(), 0.0))
+        moves += round_moves
+        flipped = [flipped[k] ^ bool(r) for k, r in zip(order, reversed_)]
+        rerouted = _reenter_loops(ordered, start, closed_tol)
+        rotations += rerouted
+        if not rerouted or time.perf_counter() > deadline:
+            break
+    return ordered, flipped, moves, rotations
+
+
 def plan(strokes: Sequence[Stroke], *, merge_tol: float = 0.5, simplify_tol: float = 0.2,
-         start: Sequence[float] = (0.0, 0.0), time_limit_s: float = 2.0, improve: bool = True) -> PlanResult:
-    """Merge, simplify and order strokes (units are the strokes' own; tolerances in the same units)."""
+         start: Sequence[float] | None = (0.0, 0.0), time_limit_s: float = 2.0, improve: bool = True,
+         kicks: int = 30) -> PlanResult:
+    """Merge, simplify and order strokes (units are the strokes' own; tolerances in the same units).
+
+    ``start`` is where the pen is before the first stroke; ``None`` leaves it free (then pen-up
+    counts between strokes only, vpype's measure). ``kicks`` bounds the iterated-local-search
+    restarts (random double-bridge moves, seeded, so the plan is repeatable); ``time_limit_s``
+    bounds the whole improvement.
+    """
     t0 = time.perf_counter()
     given = [np.asarray(s, float) for s in strokes if len(s)]
     before = stats(given, start)
@@ -339,12 +381,29 @@ def plan(strokes: Sequence[Stroke], *, merge_tol: float = 0.5, simplify_tol: flo
     greedy_pen_up = stats(ordered, start).pen_up
     moves = 0
     if improve:
-        remaining = max(time_limit_s - (time.perf_counter() - t0), 0.05)
-        ordered, moves, order, reversed_ = improve_order(ordered, start, time_limit_s=remaining)
-        flipped = [flipped[k] ^ bool(r) for k, r in zip(order, reversed_)]
-        rotations += _reenter_loops(ordered, start, closed_tol)
+        deadline = t0 + max(time_limit_s, 0.05)
+        ordered, flipped, rounds_moves, rerouted = _local_search(ordered, flipped, start, closed_tol,
+                                                                 deadline)
+        moves += rounds_moves
+        rotations += rerouted
+        # iterated local search: kick the best order (a double bridge) and search again, keep if shorter
+        rng = np.random.default_rng(0)
+        best_cost = stats(ordered, start).pen_up
+        for _ in range(kicks):
+            if len(ordered) < 8 or time.perf_counter() > deadline:
+                break
+            cut = np.sort(rng.choice(np.arange(1, len(ordered)), 3, replace=False))
+            perm = np.r_[0:cut[0], cut[1]:cut[2], cut[0]:cut[1], cut[2]:len(ordered)]
+            trial, trial_flipped, trial_moves, trial_rot = _local_search(
+                [ordered[k] for k in perm], [flipped[k] for k in perm], start, closed_tol, deadline)
+            cost = stats(trial, start).pen_up
+            if cost < best_cost - 1e-9:
+                ordered, flipped, best_cost = trial, trial_flipped, cost
+                moves += trial_moves + 1
+                rotations += trial_rot
     # a closed stroke has no direction worth counting; an open one drawn from its other end is a flip
     flips = merge_flips + sum(f for f, s in zip(flipped, ordered) if not _is_closed(s, closed_tol))
-    return PlanResult(strokes=ordered, before=before, after=stats(ordered, start), greedy_pen_up=greedy_pen_up,
+    return PlanResult(strokes=ordered, before=before, after=stats(ordered, start),
+                      greedy_pen_up=greedy_pen_up,
                       merges=merges, flips=flips, rotations=rotations, improvement_moves=moves,
                       seconds=time.perf_counter() - t0)

@@ -4,7 +4,8 @@ Pipeline: check the upload (size, format and dimensions from the header, before 
 decode greyscale (JPEG reduced in the decoder when large), find the face with the LBP cascade
 (``app.drawing.facedetect``), crop the head with a margin and warp it into the 200 x 260 face frame
 at ``WORK_SCALE`` pixels per unit, smooth, Canny edges (as Figure 4.3.2 (b) extracts boundary
-points with Canny) with thresholds from the crop's own gradient distribution, trace the edge pixels into polylines, drop
+points with Canny) with thresholds from the crop's own gradient distribution, trace the edge
+pixels into polylines, drop
 specks, simplify (Ramer-Douglas-Peucker), and return strokes in face-frame units.
 
 Where this departs from the thesis: the thesis uses the Canny boundary *points* directly; here they
@@ -126,7 +127,8 @@ def _tiff_size(data: bytes) -> tuple[int, int] | None:
             entry = data[offset + 2 + 12 * k: offset + 14 + 12 * k]
             tag, kind = struct.unpack(endian + "HH", entry[:4])
             if tag in (256, 257):
-                value = struct.unpack(endian + ("H" if kind == 3 else "I"), entry[8:10] if kind == 3 else entry[8:12])
+                short = kind == 3  # SHORT or LONG value
+                value = struct.unpack(endian + ("H" if short else "I"), entry[8:10] if short else entry[8:12])
                 found[tag] = value[0]
         return (found[256], found[257]) if len(found) == 2 else None
     except (struct.error, KeyError):
@@ -138,7 +140,8 @@ def read_header(data: bytes) -> ImageHeader:
     if not data:
         raise NotAnImageError("not an image: the upload is empty")
     if len(data) > MAX_BYTES:
-        raise ImageTooLargeError(f"image too large ({len(data) / 1e6:.1f} MB, limit {MAX_BYTES // (1024 * 1024)} MB)")
+        raise ImageTooLargeError(f"image too large ({len(data) / 1e6:.1f} MB, "
+                                 f"limit {MAX_BYTES // (1024 * 1024)} MB)")
     size: tuple[int, int] | None
     if data[:3] == b"\xff\xd8\xff":
         fmt, size = "jpeg", _jpeg_size(data)
@@ -180,7 +183,8 @@ def _check_complete(data: bytes, header: ImageHeader) -> None:
             raise NotAnImageError("not an image: the JPEG file is truncated (no end-of-image marker); "
                                   "upload the complete file")
     if header.format == "png" and b"IEND" not in data[-64:]:
-        raise NotAnImageError("not an image: the PNG file is truncated (no IEND chunk); upload the complete file")
+        raise NotAnImageError("not an image: the PNG file is truncated (no IEND chunk); "
+                              "upload the complete file")
 
 
 def decode_grey(data: bytes) -> tuple[np.ndarray, ImageHeader]:

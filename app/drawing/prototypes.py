@@ -658,7 +658,8 @@ def prototype_strokes(attribute_key: str, code: int | None, *, face_type: int | 
     """
     code = _check_code(attribute_key, code)
     outline = DEFAULT_CODES["face_type"] if face_type is None else _check_code("face_type", face_type)
-    mark = DEFAULT_CODES["special_mark"] if special_mark is None else _check_code("special_mark", special_mark)
+    mark = (DEFAULT_CODES["special_mark"] if special_mark is None
+            else _check_code("special_mark", special_mark))
     return [s.copy() for s in feature_strokes(attribute_key, code, outline, mark)]  # type: ignore[arg-type]
 
 
@@ -689,7 +690,8 @@ def prototype_svg(attribute_key: str, code: int | None, *, size: int = 240, cont
     layers = []
     if context:
         around = [s for key in FEATURE_ORDER if key != attribute_key
-                  for s in feature_strokes(key, None, DEFAULT_CODES["face_type"], DEFAULT_CODES["special_mark"])]
+                  for s in feature_strokes(key, None, DEFAULT_CODES["face_type"],
+                                           DEFAULT_CODES["special_mark"])]
         layers.append(Layer(around, stroke=CONTEXT_GREY, width=0.7, name="context"))
     width = 1.1 if view[2] >= FRAME_WIDTH else 0.8
     layers.append(Layer(strokes, width=width, name=attribute_key))

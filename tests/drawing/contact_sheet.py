@@ -13,6 +13,7 @@ import cv2
 
 from app import vocabulary as vocab
 from app.drawing import prototypes as P
+from app.drawing.composite import composite, composite_strokes
 from app.drawing.raster import contact_sheet, rasterize
 
 SIZE = (P.FRAME_WIDTH, P.FRAME_HEIGHT)
@@ -32,7 +33,7 @@ DESCRIPTIONS = [
 def tile(key: str, code, height: int = 300):
     x, y, w, h = P.VIEW_BOXES[key]
     scale = height / h
-    context = P.composite({})
+    context = composite({})
     image = rasterize([s for k in P.FEATURE_ORDER if k != key for s in context.features[k]],
                       size=SIZE, scale=scale, value=205)
     image = rasterize(P.prototype_strokes(key, code), size=SIZE, scale=scale, image=image)
@@ -49,7 +50,7 @@ def main(out: Path) -> None:
         labels = [f"{c if c is not None else '-'} {vocab.BY_KEY[key].values.get(c, 'default')}" for c in codes]
         columns = 5 if tiles[0].shape[1] < 300 else 3
         cv2.imwrite(str(out / f"{key}.png"), contact_sheet(tiles, labels, columns=columns))
-    tiles = [rasterize(P.composite_strokes(d)[0], size=SIZE, scale=1.6) for d in DESCRIPTIONS]
+    tiles = [rasterize(composite_strokes(d)[0], size=SIZE, scale=1.6) for d in DESCRIPTIONS]
     cv2.imwrite(str(out / "composites.png"), contact_sheet(tiles, [str(i) for i in range(len(tiles))], columns=4))
     print(out)
 

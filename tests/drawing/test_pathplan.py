@@ -31,7 +31,7 @@ def drawings():
 @pytest.mark.parametrize("name,strokes", list(drawings()))
 def test_plan_draws_the_same_points_within_the_tolerances(name, strokes):
     merge_tol, simplify_tol = 0.5, 0.3
-    result = plan(strokes, merge_tol=merge_tol, simplify_tol=simplify_tol)
+    result = plan(strokes, merge_tol=merge_tol, simplify_tol=simplify_tol, kicks=3)
     out = np.vstack(result.strokes)
     given = np.vstack(strokes)
     # every given point is drawn (within the simplification and merge tolerances) ...
@@ -46,7 +46,7 @@ def test_plan_draws_the_same_points_within_the_tolerances(name, strokes):
 
 @pytest.mark.parametrize("name,strokes", list(drawings()))
 def test_pen_up_travel_is_cut_and_improvement_never_worse_than_greedy(name, strokes):
-    result = plan(strokes, merge_tol=0.5, simplify_tol=0.3)
+    result = plan(strokes, merge_tol=0.5, simplify_tol=0.3, kicks=3)
     assert result.after.pen_up <= result.before.pen_up
     assert result.after.pen_up <= result.greedy_pen_up + 1e-9
     assert result.after == stats(result.strokes)
@@ -56,15 +56,18 @@ def test_pen_up_travel_is_cut_and_improvement_never_worse_than_greedy(name, stro
 def test_two_opt_improves_on_greedy_for_scattered_strokes(seed):
     strokes = random_strokes(seed, 120)
     greedy = plan(strokes, merge_tol=0, simplify_tol=0, improve=False)
-    improved = plan(strokes, merge_tol=0, simplify_tol=0)
+    improved = plan(strokes, merge_tol=0, simplify_tol=0, kicks=0, time_limit_s=30)
     assert greedy.after.pen_up == pytest.approx(greedy.greedy_pen_up)
     assert improved.after.pen_up < greedy.after.pen_up
     assert improved.improvement_moves > 0
+    # restarts from kicked orders only replace the plan when they are shorter
+    kicked = plan(strokes, merge_tol=0, simplify_tol=0, kicks=5, time_limit_s=30)
+    assert kicked.after.pen_up <= improved.after.pen_up + 1e-9
 
 
 def test_flips_are_used_for_parallel_lines_drawn_one_way():
     lines = [np.array([[0.0, 10.0 * i], [100.0, 10.0 * i]]) for i in range(10)]
-    result = plan(lines, merge_tol=0, simplify_tol=0)
+    result = plan(lines, merge_tol=0, simplify_tol=0, kicks=0)
     assert result.flips >= 4
     # drawn as a zigzag: every pen-up move is one line spacing
     assert result.after.pen_up_between == pytest.approx(90.0)
@@ -98,6 +101,6 @@ def test_empty_and_single_inputs():
 
 def test_pieces_of_one_curve_merge_back_into_one_stroke():
     name, pieces = list(drawings())[2]
-    result = plan(pieces, merge_tol=0.5, simplify_tol=0.3)
+    result = plan(pieces, merge_tol=0.5, simplify_tol=0.3, kicks=0)
     assert result.after.strokes == 1 and result.merges == len(pieces) - 1
     assert result.after.pen_up_between == 0
