@@ -47,7 +47,7 @@ MAX_STEP = 0.5  # rad, largest joint change per iteration
 # two-dimensional and these two parametrise it, so the shoulder joints and RElbowRoll follow from the
 # target. Where the closed form (section 4.5, yaws fixed at the posture's) has a solution, it is then
 # the numeric answer too, reached at iteration 0; elsewhere the yaws move only as far as the target
-# needs, continuously. That matches the thesis's finding (Figs. 4.4.6-4.4.9) that RElbowYaw and
+# needs, continuously. That matches the thesis's finding (section 4.4.4, Figs. 4.4.6-4.4.7) that RElbowYaw and
 # RWristYaw stay almost constant while drawing.
 POSTURE_WEIGHTS = np.array([0.0, 0.0, 1.0, 0.0, 1.0])
 POSTURE_GAIN = 1.0  # full Newton step toward the posture in the null space ...
@@ -123,6 +123,7 @@ def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, toleranc
     """
     n = len(q0)
     pw = (POSTURE_WEIGHTS if posture_weights is None else np.asarray(posture_weights, float))[:, None]
+    pw = pw * (weights[:, None] > 0)  # a frozen joint is not pulled either
     q = np.clip(q0, LOWER, UPPER).T.copy()  # (5, n) trial angles, joint-major rows
     q_acc = q.copy()  # last accepted angles
     dq_acc = np.zeros_like(q)  # the step taken from them
@@ -257,7 +258,7 @@ def _solve(points, seeds, posture, tolerance, max_iterations, weights, posture_w
     q, err, iters = _newton(points, seeds, posture, **kw)
     beyond = np.linalg.norm(points - _SHOULDER, axis=1) > MAX_REACH + tolerance
     miss = np.flatnonzero((err > tolerance) & ~beyond)
-    if len(miss):
+    if len(miss) and np.all(weights > 0):  # the rescue's seeds would move a frozen joint
         q[miss], err[miss], extra = _rescue(points[miss], q[miss], err[miss], posture[miss], **kw)
         iters[miss] += extra
     return q, err, iters
@@ -311,7 +312,8 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None, postur
     posture: (5,) or (N, 5) null-space target (default ``DRAWING_POSTURE``).
     posture_weights: (5,) how hard each joint is pulled toward it (default ``POSTURE_WEIGHTS``,
         the two yaws only).
-    weights: (5,) relative joint mobilities in the step (default all 1; 0 freezes a joint).
+    weights: (5,) relative joint mobilities in the step (default all 1; 0 freezes a joint at its
+        seed, and then missed points get no multi-start rescue).
     Returns an ``IKResult``; ``iterations`` counts every iteration spent on a point, rescue included.
     """
     p, single = as_points(points)

@@ -104,10 +104,11 @@ def test_explicit_seeds_are_used():
 def test_frozen_joint_weight_keeps_it_fixed_and_limits_hold():
     p = _drawing_targets(50, seed=14)
     seed = np.tile(DRAWING_POSTURE, (50, 1))
+    seed[:, 2] = 0.4  # away from the posture's elbow yaw, which would pull on it
     r = solve_ik(p, seed=seed, warm_start=False, weights=[1, 1, 0, 1, 1])
     ok = r.reachable
-    assert ok.mean() > 0.8
-    np.testing.assert_allclose(r.angles[ok, 2], DRAWING_POSTURE[2], atol=1e-12)
+    assert ok.mean() > 0.8 and _within_limits(r.angles)
+    np.testing.assert_allclose(r.angles[ok, 2], 0.4, atol=1e-12)
 
 
 def test_closed_form_round_trip_for_many_yaws():
@@ -182,3 +183,17 @@ def test_ik_agrees_with_ikpy(ikpy_chain):
         assert their_err < 1e-4 and err <= TOL
         # Both put the gripper on the target; ours is within the limits too.
         assert _within_limits(q)
+
+
+def test_warm_start_repairs_a_branch_jump_along_a_stroke():
+    t = np.linspace(0, 2 * np.pi, 300)
+    path = np.column_stack([0.143 + 0.035 * np.cos(t), -0.097 + 0.035 * np.sin(t), np.zeros_like(t)])
+    seeds = solve_ik_closed_form(path, elbow_yaw=0.0, wrist_yaw=0.0).angles
+    odd = solve_ik_closed_form(path[10], elbow_yaw=1.0, wrist_yaw=0.0)
+    assert odd.reachable
+    seeds[10] = odd.angles  # another exact answer for that point, 1 rad of elbow yaw away
+    free = np.zeros(5)  # no posture pull: each point would stay on whatever branch it starts on
+    cold = solve_ik(path, seed=seeds, warm_start=False, posture_weights=free)
+    assert cold.reachable.all() and np.abs(np.diff(cold.angles, axis=0)).max() > 0.5
+    warm = solve_ik(path, seed=seeds, warm_start=True, posture_weights=free)
+    assert warm.reachable.all() and np.abs(np.diff(warm.angles, axis=0)).max() < 0.05
