@@ -6,8 +6,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.kinematics.nao import LOWER, UPPER
-
 # Tolerance (m) on the gripper position under which a point counts as reached.
 POSITION_TOLERANCE = 1e-5
 
@@ -44,6 +42,3 @@ def wrap(angle):
     """Angles into [-pi, pi)."""
     return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
 
-
-def within_limits(q: np.ndarray, slack: float = 1e-9) -> np.ndarray:
-    return np.all((q >= LOWER - slack) & (q <= UPPER + slack), axis=-1)
