@@ -217,6 +217,13 @@ class Population:
     def __len__(self) -> int:
         return len(self.gender)
 
+    def subset(self, rows: np.ndarray) -> Population:
+        """The persons at ``rows`` (e.g. to simulate views of only some of a large population)."""
+        rows = np.asarray(rows)
+        return Population(self.gender[rows], self.age[rows], self.height[rows], self.codes[rows],
+                          self.perceived_codes[rows], self.perceived_age_offset[rows],
+                          self.perceived_height_offset[rows], self.seed)
+
     def gallery(self, ids: np.ndarray | None = None) -> Gallery:
         n = len(self)
         return Gallery(np.arange(1, n + 1, dtype=np.int64) if ids is None else ids, self.gender, self.age,

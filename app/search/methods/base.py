@@ -92,21 +92,37 @@ def check_arguments(descriptions: Sequence[EncodedDescription], limit: int, trus
     return descriptions, trusted_set
 
 
+def top_pool(first: np.ndarray, k: int) -> np.ndarray:
+    """Positions of every row whose ``first`` is <= the k-th smallest value (ties at the k-th kept).
+
+    On large arrays a strided sample bounds the k-th value from above first, so only a small pool is
+    partitioned; the bound is checked, and the full partition is the fallback, so the result is exact.
+    """
+    n = len(first)
+    if k >= n:
+        return np.arange(n)
+    if n > 200_000:
+        stride = n // 16_384
+        sample = first[::stride]
+        s = min(len(sample) - 1, 4 * k // stride + 16)
+        bound = np.partition(sample, s)[s]
+        pool = np.flatnonzero(first <= bound)
+        if len(pool) >= k:
+            kth = np.partition(first[pool], k - 1)[k - 1]
+            return pool[first[pool] <= kth]
+    kth = np.partition(first, k - 1)[k - 1]
+    return np.flatnonzero(first <= kth)
+
+
 def top_k_order(keys: Sequence[np.ndarray], k: int) -> np.ndarray:
     """Positions of the k smallest rows by the lexicographic ``keys`` (first key most significant).
 
-    Deterministic: ties are broken by the later keys, then by position. Uses a partition on the first
-    key so that ranking 1,000,000 rows does not sort them all.
+    Deterministic: ties are broken by the later keys, then by position. Only the rows tied with or
+    better than the k-th value of the first key are sorted, so ranking 1,000,000 rows sorts a few.
     """
     first = keys[0]
-    n = len(first)
-    if n == 0:
+    if len(first) == 0:
         return np.zeros(0, dtype=np.int64)
-    if k < n:
-        # Everything strictly better than the k-th value, plus all rows tied with it.
-        kth = np.partition(first, k - 1)[k - 1]
-        pool = np.flatnonzero(first <= kth)
-    else:
-        pool = np.arange(n)
+    pool = top_pool(first, k)
     order = np.lexsort(tuple([pool] + [key[pool] for key in reversed(keys)]))
     return pool[order[:k]].astype(np.int64)

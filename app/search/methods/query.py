@@ -53,7 +53,7 @@ from app.search.gallery import (
     EncodedDescription,
     Gallery,
 )
-from app.search.methods.base import Method, Ranking, check_arguments, top_k_order
+from app.search.methods.base import Method, Ranking, check_arguments, top_pool
 
 AGE_WINDOW = 5  # years, section 3.3.3.3 query
 HEIGHT_WINDOW = 5.0  # cm, section 3.3.3.3 query
@@ -97,23 +97,25 @@ class QueryMethod(Method):
         return left_out
 
     def _filter(self, gallery: Gallery, d: EncodedDescription, left_out: dict[str, str]) -> tuple[np.ndarray, dict]:
+        """Boolean mask of the records this description's filters admit, and the counts after each."""
         n = len(gallery)
         keep = np.ones(n, dtype=bool)
         counts: dict[str, Any] = {"total": n}
         if "gender" not in left_out:
             keep &= (gallery.gender == d.gender) | (gallery.gender < 0)
-        counts["after_gender"] = int(keep.sum())
-        if "age" not in left_out:
+        counts["after_gender"] = int(np.count_nonzero(keep))
+        if "age" not in left_out:  # |age - t| <= 5 as two comparisons on the int16 column
             age = gallery.age
-            keep &= (np.abs(age.astype(np.int32) - d.age) <= AGE_WINDOW) | (age < 0)
-        counts["after_age"] = int(keep.sum())
+            keep &= ((age >= d.age - AGE_WINDOW) & (age <= d.age + AGE_WINDOW)) | (age < 0)
+        counts["after_age"] = int(np.count_nonzero(keep))
         if "height_cm" not in left_out:
             h = gallery.height
-            with np.errstate(invalid="ignore"):
-                keep &= (np.abs(h - np.float32(d.height)) <= HEIGHT_WINDOW + _HEIGHT_EPS) | np.isnan(h)
-        counts["after_height"] = int(keep.sum())
+            low = np.float32(d.height - HEIGHT_WINDOW - _HEIGHT_EPS)
+            high = np.float32(d.height + HEIGHT_WINDOW + _HEIGHT_EPS)
+            keep &= ((h >= low) & (h <= high)) | np.isnan(h)
+        counts["after_height"] = int(np.count_nonzero(keep))
         counts["applied"] = [k for k in ("gender", "age", "height_cm") if k not in left_out]
-        return np.flatnonzero(keep), counts
+        return keep, counts
 
     def rank(self, gallery: Gallery, descriptions: Sequence[EncodedDescription], *, limit: int = 30,
              trusted: Sequence[str] | None = None, threshold: float | None = None) -> Ranking:
@@ -121,52 +123,57 @@ class QueryMethod(Method):
         n = len(gallery)
         left_outs = [self.active_attributes(d, trusted_set) for d in descriptions]
         per_witness: list[dict[str, Any]] = []
-        passed = np.zeros(n, dtype=np.int16)
+        masks = []
         for d, left_out in zip(descriptions, left_outs):
-            rows, counts = self._filter(gallery, d, left_out)
-            passed[rows] += 1
+            mask, counts = self._filter(gallery, d, left_out)
+            masks.append(mask)
             per_witness.append(counts)
-        candidates = np.flatnonzero(passed)
-        agree = np.zeros(len(candidates), dtype=np.int32)
-        compared = np.zeros(len(candidates), dtype=np.int32)
-        approx = np.zeros(len(candidates), dtype=np.float64)
-        cand_codes = gallery.codes[candidates]
+        if len(masks) == 1:
+            candidates = np.flatnonzero(masks[0])
+        else:
+            candidates = np.flatnonzero(np.logical_or.reduce(masks))
+        union = len(candidates)
+        agree = np.zeros(len(candidates), dtype=np.int16)
+        compared = np.zeros(len(candidates), dtype=np.int16)
         for d, left_out in zip(descriptions, left_outs):
             for j, key in enumerate(FACIAL_KEYS):
                 if key in left_out:
                     continue
-                col = cand_codes[:, j]
+                col = gallery.codes[:, j][candidates]  # one contiguous column, gathered
                 known = col > 0
                 compared += known
                 agree += known & (col == d.codes[j])
-            approx += self._approximation(gallery, candidates, d, left_out)
-        approx /= len(descriptions)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            score = np.where(compared > 0, agree / np.maximum(compared, 1), 0.0)
-        after_threshold = len(candidates)
+        score = np.divide(agree, compared, out=np.zeros(len(candidates)), where=compared > 0)
         if threshold is not None:
             keep = score >= float(threshold) - 1e-12
-            candidates, agree, compared, approx, score = (a[keep] for a in (candidates, agree, compared, approx, score))
-            after_threshold = len(candidates)
-        keys = [-score, -passed[candidates].astype(np.float64)]
-        if self.approximation_order:
-            keys.append(approx)
-        order = top_k_order(keys, limit)
-        top = candidates[order]
+            candidates, score = candidates[keep], score[keep]
+        # Order: score, witnesses passed (fusion), approximation (eqs. 3.5-3.8), row; the later keys are
+        # computed only on the rows tied with or better than the limit-th score.
+        pool = top_pool(-score, limit)
+        rows = candidates[pool]
+        passed = (np.sum([m[rows] for m in masks], axis=0) if len(masks) > 1 else np.ones(len(rows))).astype(np.int64)
+        approx = np.zeros(len(rows))
+        for d, left_out in zip(descriptions, left_outs):
+            approx += self._approximation(gallery, rows, d, left_out)
+        approx /= len(descriptions)
+        keys = [rows, approx if self.approximation_order else np.zeros(len(rows)), -passed, -score[pool]]
+        order = np.lexsort(tuple(keys))[:limit]
+        top = rows[order]
         explanations = [self._explain(gallery, int(row), descriptions, left_outs, float(approx[pos]))
                         for row, pos in zip(top, order)]
         if len(descriptions) == 1:
             search_space = dict(per_witness[0])
         else:
-            search_space = {"total": n, "union": int(np.count_nonzero(passed)), "witnesses": per_witness}
-        search_space["after_threshold"] = after_threshold if threshold is not None else None
+            search_space = {"total": n, "union": union, "witnesses": per_witness}
+        search_space["after_threshold"] = int(len(candidates)) if threshold is not None else None
         stats = {
             "search_space": search_space,
             "candidates": int(len(candidates)),
             "fraction_kept": float(len(candidates) / n) if n else 0.0,
             "threshold": threshold,
         }
-        return Ranking(self.name, top, score[order].astype(np.float64), explanations, stats, candidates)
+        return Ranking(self.name, top.astype(np.int64), score[pool][order].astype(np.float64), explanations, stats,
+                       candidates)
 
     @staticmethod
     def _approximation(gallery: Gallery, rows: np.ndarray, d: EncodedDescription, left_out: dict[str, str]):

@@ -28,7 +28,7 @@ the witnesses' independent errors). Each block is shrunk towards its parent with
 (on the odds scale); E_c -> E_pooled -> uniform (face tone: exp(-|a - v|), it is ordinal); q(r) ->
 the mean q -> 0.8; F(. | r) -> E_pooled(. | r) (perception shifts go to look-alike categories as
 witness errors do). A person with training views gets its posterior w_p(v) over perceived values
-and is scored with w_p instead of Q(. | r_p): that is the per-person perception. Several witnesses
+(float32, 260 bytes per person with views for the eight attributes) and is scored with w_p instead of Q(. | r_p): that is the per-person perception. Several witnesses
 share the person's perceived value, so their answers are combined inside the sum over v, not
 multiplied as if independent. A record code unknown scores the answer's background probability
 (the gallery-average), neither helping nor hurting.
@@ -50,8 +50,9 @@ of p its posterior N(delta_p_hat, v_p) replaces N(0, tau^2). f_c,s rescales the 
 and unsure answers. Several witnesses share delta_p: integrated by 9-point Gauss-Hermite quadrature.
 
 Vectorised: per attribute the likelihood is computed once over the record codes (or a value grid of
-1 year / 0.5 cm) and gathered by the gallery's code (grid index) column, 10 gathers over the gallery
-whatever the number of witnesses, plus a correction for the persons that have training views.
+1 year / 0.5 cm), whatever the number of witnesses; the attributes are summed into 3 joint tables
+over groups of codes, gathered by a per-gallery joint index (3 gathers over the gallery per search),
+plus a correction for the persons that have training views.
 
 Explanation per result: for each attribute, the log-likelihood ratio log P(answers | p) -
 log P(answers | background), the background being a person drawn from the gallery: positive = the
@@ -64,7 +65,7 @@ from __future__ import annotations
 import math
 import weakref
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
@@ -98,6 +99,19 @@ HEIGHT_STEP = 0.5
 HEIGHT_GRID = np.arange(vocab.HEIGHT.minimum, vocab.HEIGHT.maximum + HEIGHT_STEP / 2, HEIGHT_STEP)
 _GH_NODES, _GH_WEIGHTS = np.polynomial.hermite.hermgauss(9)
 _N_COND = 3  # table index: 0 = condition not stated (pooled), 1 = viewed, 2 = forensic
+# Attributes gathered together (one joint lookup table each, 2,646 / 3,780 / 20,424 entries, small enough
+# to stay in cache): 3 gathers over the gallery per search instead of 10.
+_GROUPS: tuple[tuple[str, ...], ...] = (("gender", "face_type", "face_tone", "special_mark"),
+                                        ("eye_shape", "eyebrow", "lip", "nose"), ("age", "height_cm"))
+
+
+def _index_size(key: str) -> int:
+    """Length of an attribute's likelihood column (index 0 = unknown record value)."""
+    if key == "age":
+        return len(AGE_GRID) + 1
+    if key == "height_cm":
+        return len(HEIGHT_GRID) + 1
+    return CATEGORICAL_SIZES[CATEGORICAL_KEYS.index(key)] + 1
 
 Answer = tuple[int | float, int, int]  # (answer code or value, condition index, confidence code)
 
@@ -139,7 +153,7 @@ class _Latent:
     size: int
     Q: np.ndarray  # (K+1, K+1) record r -> perceived v; row 0 = training-frequency mixture
     T: np.ndarray  # (3, 3, K+1, K+1) [condition, confidence] perceived v -> answer a
-    weights: np.ndarray  # (m, K+1) float16 posterior over v of each person with views
+    weights: np.ndarray  # (m, K+1) float32 posterior over v of each person with views
     iterations: int
     log_likelihood: float
 
@@ -155,7 +169,10 @@ class _Latent:
         return self.Q @ self.over_v(answers)
 
     def personal(self, answers: Sequence[Answer], slots: np.ndarray, _records: np.ndarray) -> np.ndarray:
-        return self.weights[slots].astype(np.float64) @ self.over_v(answers)
+        t = self.over_v(answers).astype(np.float32)
+        if len(slots) == len(self.weights):  # every person with views is in the gallery: no gather
+            return (self.weights @ t)[slots].astype(np.float64)
+        return (self.weights[slots] @ t).astype(np.float64)
 
 
 def _witness_tables(acc: np.ndarray, err: np.ndarray) -> np.ndarray:
@@ -228,7 +245,7 @@ def _fit_latent(k: int, r_person: np.ndarray, slot: np.ndarray, a: np.ndarray, c
         previous = log_lik
     if w is None:
         w = np.zeros((m, K1))
-    return _Latent(key, size, Q, T, w.astype(np.float16), iterations, log_lik)
+    return _Latent(key, size, Q, T, w.astype(np.float32), iterations, log_lik)
 
 
 def _m_step_witness(resp, a, cells, parents, e_prior, K1):
@@ -511,6 +528,8 @@ class _GalleryCache:
     height_frequency: np.ndarray
     personal_rows: np.ndarray  # gallery row of each person with training views, -1 = not in this gallery
     present: np.ndarray  # slots whose person is in this gallery
+    joint: list[np.ndarray] = field(default_factory=list)  # per _GROUPS entry: joint code of every row
+    personal_inputs: dict[str, tuple[np.ndarray, ...]] = field(default_factory=dict)
     slot_of_row: dict[int, int] | None = None
 
 
@@ -621,6 +640,12 @@ class WitnessModel(Method):
                                   np.bincount(age_index, minlength=len(AGE_GRID) + 1) / n,
                                   np.bincount(height_index, minlength=len(HEIGHT_GRID) + 1) / n,
                                   rows, np.flatnonzero(rows >= 0))
+            for group in _GROUPS:  # joint code of each attribute group, intp so that take() need not convert
+                joint = np.zeros(len(gallery), dtype=np.intp)
+                for key in group:
+                    joint *= _index_size(key)
+                    joint += self._index(gallery, cache, key)
+                cache.joint.append(joint)
             self._caches[gallery] = cache
         return cache
 
@@ -668,25 +693,42 @@ class WitnessModel(Method):
             return cache.height_index
         return gallery.categorical_codes(CATEGORICAL_KEYS.index(key))
 
+    def _personal_inputs(self, gallery: Gallery, cache: _GalleryCache, key: str) -> tuple[np.ndarray, ...]:
+        """Record values (and bands) of the persons with views, per attribute, cached per gallery."""
+        if key not in cache.personal_inputs:
+            rows = cache.personal_rows
+            safe = np.maximum(rows, 0)
+            if key in ("age", "height_cm"):
+                model = self._age if key == "age" else self._height
+                if key == "age":
+                    t = np.where(gallery.age[safe] >= 0, gallery.age[safe], np.nan).astype(np.float64)
+                else:
+                    t = gallery.height[safe].astype(np.float64)
+                known = np.isfinite(t)
+                bands = np.zeros(len(t), dtype=np.int64)
+                bands[known] = model.bands_of(t[known])
+                cache.personal_inputs[key] = (t, bands, known)
+            else:
+                cache.personal_inputs[key] = (gallery.categorical_codes(CATEGORICAL_KEYS.index(key))[safe]
+                                              .astype(np.int64),)
+        return cache.personal_inputs[key]
+
     def _personal(self, gallery: Gallery, cache: _GalleryCache, key: str, answers: list[Answer], slots: np.ndarray,
                   col: np.ndarray) -> np.ndarray:
         """Log-likelihood of one attribute's answers for the persons with training views ``slots``."""
-        rows = cache.personal_rows[slots]
+        inputs = self._personal_inputs(gallery, cache, key)
         if key in ("age", "height_cm"):
             model = self._age if key == "age" else self._height
-            t = gallery.age[rows].astype(np.float64) if key == "age" else gallery.height[rows].astype(np.float64)
-            if key == "age":
-                t[gallery.age[rows] < 0] = np.nan
-            out = np.full(len(rows), float(col[0]))
-            known = np.isfinite(t)
+            t, bands, known = (a[slots] for a in inputs)
+            out = np.full(len(slots), float(col[0]))
             if known.any():
-                tk = t[known]
-                out[known] = model.log_density(answers, tk, model.bands_of(tk).astype(np.int64),
-                                               model.delta[slots[known]].astype(np.float64),  # type: ignore[index]
-                                               model.delta_var[slots[known]].astype(np.float64))  # type: ignore[index]
+                s_known = slots[known]
+                out[known] = model.log_density(answers, t[known], bands[known],
+                                               model.delta[s_known].astype(np.float64),  # type: ignore[index]
+                                               model.delta_var[s_known].astype(np.float64))  # type: ignore[index]
             return out
         k = CATEGORICAL_KEYS.index(key)
-        records = gallery.categorical_codes(k)[rows].astype(np.int64)
+        records = inputs[0][slots]
         prob = self._coded[k].personal(answers, slots, records)  # type: ignore[index]
         unknown = records == 0
         if unknown.any():  # a record code unknown: the background, as for everyone else
@@ -711,18 +753,30 @@ class WitnessModel(Method):
         slots = cache.present if self.perception != "none" else np.zeros(0, np.int64)
         prow = cache.personal_rows[slots]
         correction = np.zeros(len(slots))
-        terms = {}
-        for key, given in answers.items():
-            col, log_bg = self._term(key, given, cache)
-            terms[key] = (col, log_bg)
-            np.take(col, self._index(gallery, cache, key), out=tmp)
+        terms = {key: self._term(key, given, cache) for key, given in answers.items()}
+        for group, index in zip(_GROUPS, cache.joint):
+            used = [key for key in group if key in terms]
+            if not used:
+                continue
+            # One gather per group of attributes: their log columns summed over the joint code grid.
+            table = np.zeros(tuple(_index_size(key) for key in group), dtype=np.float32)
+            for axis, key in enumerate(group):
+                if key in terms:
+                    shape = [1] * len(group)
+                    shape[axis] = -1
+                    table += terms[key][0].reshape(shape)
+            np.take(table.reshape(-1), index, out=tmp)
             ll += tmp
+        for key, given in answers.items():
             if len(slots):
-                correction += self._personal(gallery, cache, key, given, slots, col) - tmp[prow]
+                col = terms[key][0]
+                correction += (self._personal(gallery, cache, key, given, slots, col)
+                               - col[self._index(gallery, cache, key)[prow]])
         if len(slots):
             ll[prow] += correction.astype(np.float32)
         top_ll = float(ll.max())
-        log_norm = top_ll + math.log(float(np.exp(ll - np.float32(top_ll)).sum(dtype=np.float64)))
+        near = ll[ll > np.float32(top_ll - 40.0)]  # the rest adds less than 1e6 * e^-40 to the normaliser
+        log_norm = top_ll + math.log(float(np.exp(near - np.float32(top_ll)).sum(dtype=np.float64)))
         order = top_k_order([-ll], limit)
         scores = np.exp(ll[order].astype(np.float64) - log_norm)
         if threshold is not None:
