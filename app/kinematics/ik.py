@@ -318,6 +318,8 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None, postur
     """
     p, single = as_points(points)
     n = len(p)
+    if n == 0:
+        return IKResult(np.empty((0, 5)), np.empty(0), np.empty(0, dtype=bool), np.empty(0, dtype=int))
     rest = np.broadcast_to(DRAWING_POSTURE if posture is None else np.asarray(posture, float), (n, 5))
     w = np.ones(5) if weights is None else np.asarray(weights, dtype=float)
     pw = POSTURE_WEIGHTS if posture_weights is None else np.asarray(posture_weights, dtype=float)

@@ -76,9 +76,14 @@ def test_point_near_the_shoulder_is_unreachable():
     assert not r.reachable and r.position_error > 0.05
 
 
-def test_single_point_shapes():
+def test_single_point_and_empty_shapes():
     r = solve_ik([0.14, -0.1, 0.0])
     assert r.angles.shape == (5,) and np.ndim(r.position_error) == 0 and bool(r.reachable)
+    for solver in (solve_ik, solve_ik_closed_form):
+        empty = solver(np.zeros((0, 3)))
+        assert empty.angles.shape == (0, 5) and empty.reachable.shape == (0,)
+    with pytest.raises(ValueError):
+        solve_ik([[0.1, 0.0, np.nan]])
 
 
 def test_warm_started_path_is_continuous():
