@@ -49,10 +49,8 @@ from app.drawing.geometry import (
     arc,
     bezier,
     catmull_rom,
-    densify,
     ellipse,
     mirror_x,
-    points_in_polygon,
     rounded_polygon,
     spiral,
     split_where,
@@ -188,32 +186,55 @@ _CLEAR_ZONES: tuple[tuple[float, float, float, float], ...] = (
 _MARK_CLEARANCE = (15.0, 12.0)  # the zone left clear round a special mark, when there is one
 
 
-def _inset_mask(points: np.ndarray, polygon: np.ndarray, inset: float) -> np.ndarray:
-    """Inside the polygon and at least `inset` from its boundary."""
-    inside = points_in_polygon(points, polygon)
-    if inset <= 0:
-        return inside
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def _polygon_intervals(p0: np.ndarray, d: np.ndarray, polygon: np.ndarray) -> list[tuple[float, float]]:
+    """Where the line p0 + t d runs inside the closed polygon: [(t0, t1), ...] (even-odd rule)."""
     a, b = polygon[:-1], polygon[1:]
-    seg = b - a
-    d = np.full(len(points), np.inf)
-    for start in range(0, len(points), 2048):
-        p = points[start:start + 2048, None, :]
-        t = np.clip(((p - a) * seg).sum(-1) / np.maximum((seg ** 2).sum(-1), 1e-12), 0, 1)
-        near = a + t[..., None] * seg
-        d[start:start + 2048] = np.sqrt(((p - near) ** 2).sum(-1)).min(axis=1)
-    return inside & (d >= inset)
+    edge = b - a
+    den = _cross(np.broadcast_to(d, edge.shape), edge)
+    ok = np.abs(den) > 1e-12
+    rel = a[ok] - p0
+    t = _cross(rel, edge[ok]) / den[ok]
+    u = _cross(rel, np.broadcast_to(d, rel.shape)) / den[ok]
+    hits = np.sort(t[(u >= 0) & (u < 1)])
+    return [(float(hits[k]), float(hits[k + 1])) for k in range(0, len(hits) - 1, 2)]
 
 
-def _outside_zones(points: np.ndarray, zones) -> np.ndarray:
-    keep = np.ones(len(points), dtype=bool)
-    for cx, cy, rx, ry in zones:
-        keep &= ((points[:, 0] - cx) / rx) ** 2 + ((points[:, 1] - cy) / ry) ** 2 > 1.0
-    return keep
+def _ellipse_interval(p0: np.ndarray, d: np.ndarray, zone) -> tuple[float, float] | None:
+    cx, cy, rx, ry = zone
+    qx, qy = (p0[0] - cx) / rx, (p0[1] - cy) / ry
+    ex, ey = d[0] / rx, d[1] / ry
+    a, b, c = ex * ex + ey * ey, 2 * (qx * ex + qy * ey), qx * qx + qy * qy - 1
+    disc = b * b - 4 * a * c
+    if disc <= 0:
+        return None
+    root = np.sqrt(disc)
+    return (-b - root) / (2 * a), (-b + root) / (2 * a)
+
+
+def _subtract(intervals: list[tuple[float, float]], cut: tuple[float, float]) -> list[tuple[float, float]]:
+    out = []
+    for t0, t1 in intervals:
+        if cut[1] <= t0 or cut[0] >= t1:
+            out.append((t0, t1))
+            continue
+        if cut[0] > t0:
+            out.append((t0, cut[0]))
+        if cut[1] < t1:
+            out.append((cut[1], t1))
+    return out
 
 
 def tone_strokes(tone: int, face_type: int, special_mark: int = 1) -> list[Stroke]:
     """Hatching for a face tone inside a face type's outline, clear of the features and of the mark."""
     return [s.copy() for s in _tone_strokes(tone, face_type, special_mark)]
+
+
+_HATCH_INSET = 3.0       # hatch lines stop this far (along the line) before the outline
+_HATCH_MIN_LENGTH = 3.0  # shorter pieces are dropped
 
 
 @lru_cache(maxsize=256)
@@ -235,13 +256,17 @@ def _tone_strokes(tone: int, face_type: int, special_mark: int) -> tuple[Stroke,
         normal = np.array([-direction[1], direction[0]])
         offsets = np.arange(-reach / 2, reach / 2, spacing) + spacing / 2
         for k, offset in enumerate(offsets):
-            line = np.vstack([centre + normal * offset - direction * reach / 2,
-                              centre + normal * offset + direction * reach / 2])
-            line = densify(line, 1.0)
-            keep = _inset_mask(line, polygon, 3.0) & _outside_zones(line, zones)
-            pieces = [p[[0, -1]] for p in split_where(line, keep, min_points=4)]
+            p0 = centre + normal * offset
+            pieces = [(t0 + _HATCH_INSET, t1 - _HATCH_INSET)
+                      for t0, t1 in _polygon_intervals(p0, direction, polygon)]
+            for zone in zones:
+                cut = _ellipse_interval(p0, direction, zone)
+                if cut is not None:
+                    pieces = _subtract(pieces, cut)
+            segments = [np.vstack([p0 + direction * t0, p0 + direction * t1])
+                        for t0, t1 in pieces if t1 - t0 >= _HATCH_MIN_LENGTH]
             # alternate direction line by line, as a hand hatches (shorter pen-up moves)
-            strokes.extend(p[::-1] if k % 2 else p for p in pieces)
+            strokes.extend(seg[::-1] if k % 2 else seg for seg in segments)
     for stroke in strokes:
         stroke.setflags(write=False)
     return tuple(strokes)

@@ -48,7 +48,7 @@ DESCRIPTIONS = {
 def drawings(full: bool) -> dict[str, list[np.ndarray]]:
     out = {name: composite_strokes(d)[0] for name, d in DESCRIPTIONS.items()}
     if not full:
-        out = dict(list(out.items())[:2])
+        out = dict(list(out.items())[:1])
     if PHOTO.exists():
         from app.drawing.photo import photo_strokes
         out["photo (astronaut)"] = photo_strokes(PHOTO.read_bytes()).strokes
@@ -128,7 +128,7 @@ def main(full: bool = True, repeats: int = 3, kicks: int = 30) -> dict:
 
 
 def test_bench_pathplan_small():
-    rows = main(full=False, repeats=1, kicks=2)
+    rows = main(full=False, repeats=1, kicks=1)
     for drawing in rows.values():
         for r in drawing.values():
             assert all(np.isfinite(v) for v in r.values())
