@@ -1,0 +1,408 @@
+// The symbolic criminal database: browse and filter records; analysts create, edit, delete, import and export.
+import { type FormEvent, useState } from "react";
+import { call } from "../api";
+import type { PersonOut } from "../client/types.gen";
+import { addPersonPhoto, createPerson, deletePerson, importPersons, listPersons, personHistory, restorePerson, updatePerson } from "../client/sdk.gen";
+import { CsvImport } from "../CsvImport";
+import { useSession } from "../session";
+import { ErrorMessage, formatDate, Loading, PageTitle, Pager, useAsync } from "../ui";
+import { type Attribute, dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
+
+const PAGE = 25;
+type Filters = Record<string, string>;
+
+export function RecordsPage() {
+  const { can } = useSession();
+  const { vocabulary } = useVocabulary();
+  const attributes = dialogueAttributes(vocabulary);
+  const coded = attributes.filter((a) => a.kind !== "interval");
+  const [filters, setFilters] = useState<Filters>({});
+  const [applied, setApplied] = useState<Filters>({});
+  const [offset, setOffset] = useState(0);
+  const [sort, setSort] = useState("external_id");
+  const [includeDeleted, setIncludeDeleted] = useState(false);
+  const [panel, setPanel] = useState<"none" | "new" | "import">("none");
+  const [editing, setEditing] = useState<PersonOut | null>(null);
+
+  const page = useAsync(() => {
+    const query: Record<string, unknown> = { offset, limit: PAGE, sort, include_deleted: includeDeleted };
+    for (const [k, v] of Object.entries(applied)) if (v !== "") query[k] = /^-?\d+(\.\d+)?$/.test(v) ? Number(v) : v;
+    return call(listPersons({ query: query as never }));
+  }, [applied, offset, sort, includeDeleted]);
+
+  const apply = (event: FormEvent) => {
+    event.preventDefault();
+    setOffset(0);
+    setApplied({ ...filters });
+  };
+  const setFilter = (key: string, value: string) => setFilters((f) => ({ ...f, [key]: value }));
+
+  return (
+    <section>
+      <PageTitle
+        actions={
+          can("analyst") ? (
+            <>
+              <button type="button" onClick={() => setPanel(panel === "new" ? "none" : "new")} aria-expanded={panel === "new"}>
+                New record
+              </button>
+              <button type="button" onClick={() => setPanel(panel === "import" ? "none" : "import")} aria-expanded={panel === "import"}>
+                Import CSV
+              </button>
+              <a className="button" href="/api/persons/export" download="persons.csv">
+                Export CSV
+              </a>
+            </>
+          ) : null
+        }
+      >
+        Records
+      </PageTitle>
+      <p className="muted">The symbolic database of known persons that searches rank.</p>
+      {panel === "new" ? (
+        <RecordForm
+          title="New record"
+          onCancel={() => setPanel("none")}
+          onSaved={() => {
+            setPanel("none");
+            page.reload();
+          }}
+        />
+      ) : null}
+      {panel === "import" ? (
+        <CsvImport
+          id="persons-import"
+          title="Import records"
+          columns={vocabulary.csv_columns}
+          note="One record per row; an empty cell is an unknown value. A file with any bad row imports nothing."
+          run={(csv) => call(importPersons({ body: csv }))}
+          onImported={() => page.reload()}
+        />
+      ) : null}
+      {editing ? (
+        <RecordForm
+          title={`Edit record ${editing.external_id}`}
+          person={editing}
+          onCancel={() => setEditing(null)}
+          onSaved={() => {
+            setEditing(null);
+            page.reload();
+          }}
+        />
+      ) : null}
+
+      <form className="filters card" onSubmit={apply} aria-label="Filter records">
+        <label>
+          External id contains
+          <input value={filters.search ?? ""} onChange={(e) => setFilter("search", e.target.value)} maxLength={64} />
+        </label>
+        <label>
+          Age from
+          <input type="number" min={0} max={150} value={filters.age_min ?? ""} onChange={(e) => setFilter("age_min", e.target.value)} />
+        </label>
+        <label>
+          Age to
+          <input type="number" min={0} max={150} value={filters.age_max ?? ""} onChange={(e) => setFilter("age_max", e.target.value)} />
+        </label>
+        <label>
+          Height from (cm)
+          <input type="number" min={0} max={300} value={filters.height_min ?? ""} onChange={(e) => setFilter("height_min", e.target.value)} />
+        </label>
+        <label>
+          Height to (cm)
+          <input type="number" min={0} max={300} value={filters.height_max ?? ""} onChange={(e) => setFilter("height_max", e.target.value)} />
+        </label>
+        {coded.map((a) => (
+          <label key={a.key}>
+            {a.label}
+            <select value={filters[a.key] ?? ""} onChange={(e) => setFilter(a.key, e.target.value)}>
+              <option value="">any</option>
+              {a.values.map((v) => (
+                <option key={String(v.code)} value={String(v.code)}>
+                  {typeof v.code === "number" ? `${v.code}: ` : ""}
+                  {v.label}
+                </option>
+              ))}
+            </select>
+          </label>
+        ))}
+        <label>
+          Sort by
+          <select value={sort} onChange={(e) => setSort(e.target.value)}>
+            <option value="external_id">external id</option>
+            <option value="-updated_at">last changed</option>
+            <option value="age">age, youngest first</option>
+            <option value="-age">age, oldest first</option>
+          </select>
+        </label>
+        {can("analyst") ? (
+          <label className="check">
+            <input type="checkbox" checked={includeDeleted} onChange={(e) => setIncludeDeleted(e.target.checked)} />
+            include deleted records
+          </label>
+        ) : null}
+        <div className="buttons">
+          <button type="submit" className="primary">
+            Filter
+          </button>
+          <button
+            type="button"
+            onClick={() => {
+              setFilters({});
+              setApplied({});
+              setOffset(0);
+            }}
+          >
+            Clear
+          </button>
+        </div>
+      </form>
+
+      <ErrorMessage error={page.error} />
+      {page.loading && !page.data ? <Loading what="records" /> : null}
+      {page.data ? (
+        <>
+          <div className="table-wrap">
+            <table className="records">
+              <caption className="sr-only">Records, page {Math.floor(offset / PAGE) + 1}</caption>
+              <thead>
+                <tr>
+                  <th scope="col">External id</th>
+                  {attributes.map((a) => (
+                    <th scope="col" key={a.key}>
+                      {a.label}
+                    </th>
+                  ))}
+                  <th scope="col">Photos</th>
+                  <th scope="col">Changed</th>
+                  {can("analyst") ? <th scope="col">Actions</th> : null}
+                </tr>
+              </thead>
+              <tbody>
+                {page.data.items.map((p) => (
+                  <RecordRow key={p.id} person={p} attributes={attributes} onEdit={() => setEditing(p)} onChanged={page.reload} />
+                ))}
+              </tbody>
+            </table>
+          </div>
+          {page.data.items.length === 0 ? <p>No record matches these filters.</p> : null}
+          <Pager offset={offset} limit={PAGE} total={page.data.total} onChange={setOffset} label="Pages of records" />
+        </>
+      ) : null}
+    </section>
+  );
+}
+
+function RecordRow({ person, attributes, onEdit, onChanged }: { person: PersonOut; attributes: Attribute[]; onEdit: () => void; onChanged: () => void }) {
+  const { can } = useSession();
+  const { vocabulary } = useVocabulary();
+  const [error, setError] = useState<unknown>(null);
+  const [history, setHistory] = useState<boolean>(false);
+  const deleted = !!person.deleted_at;
+  const remove = async () => {
+    const reason = window.prompt(`Why is record ${person.external_id} deleted? (kept in its history)`);
+    if (reason === null) return;
+    try {
+      await call(deletePerson({ path: { person_id: person.id }, query: { reason } }));
+      onChanged();
+    } catch (err) {
+      setError(err);
+    }
+  };
+  const restore = async () => {
+    try {
+      await call(restorePerson({ path: { person_id: person.id }, query: { reason: "restored from the console" } }));
+      onChanged();
+    } catch (err) {
+      setError(err);
+    }
+  };
+  const record = person as unknown as Record<string, unknown>;
+  return (
+    <>
+      <tr className={deleted ? "deleted" : ""}>
+        <th scope="row">
+          {person.external_id}
+          {deleted ? <span className="badge failed">deleted</span> : null}
+        </th>
+        {attributes.map((a) => (
+          <td key={a.key}>{valueLabel(vocabulary, a.key, record[a.key])}</td>
+        ))}
+        <td>
+          {person.photos?.length ? (
+            <img src={person.photos[0].url} alt={`Photo of ${person.external_id}`} width={40} height={52} className="thumb" />
+          ) : (
+            <span className="muted">none</span>
+          )}
+        </td>
+        <td>{formatDate(person.updated_at)}</td>
+        {can("analyst") ? (
+          <td className="row-actions">
+            {!deleted ? (
+              <button type="button" onClick={onEdit} aria-label={`Edit ${person.external_id}`}>
+                Edit
+              </button>
+            ) : null}
+            <button type="button" onClick={() => setHistory((h) => !h)} aria-expanded={history} aria-label={`History of ${person.external_id}`}>
+              History
+            </button>
+            {deleted ? (
+              <button type="button" onClick={restore} aria-label={`Restore ${person.external_id}`}>
+                Restore
+              </button>
+            ) : (
+              <button type="button" onClick={remove} aria-label={`Delete ${person.external_id}`}>
+                Delete
+              </button>
+            )}
+          </td>
+        ) : null}
+      </tr>
+      {error ? (
+        <tr>
+          <td colSpan={attributes.length + 4}>
+            <ErrorMessage error={error} />
+          </td>
+        </tr>
+      ) : null}
+      {history ? (
+        <tr>
+          <td colSpan={attributes.length + 4}>
+            <History personId={person.id} />
+          </td>
+        </tr>
+      ) : null}
+    </>
+  );
+}
+
+function History({ personId }: { personId: number }) {
+  const { vocabulary } = useVocabulary();
+  const versions = useAsync(() => call(personHistory({ path: { person_id: personId } })), [personId]);
+  if (versions.error) return <ErrorMessage error={versions.error} />;
+  if (!versions.data) return <Loading what="the history" />;
+  return (
+    <ol className="history">
+      {versions.data.map((v) => (
+        <li key={v.version}>
+          <strong>
+            Version {v.version}: {v.change}
+          </strong>{" "}
+          by {v.changed_by} on {formatDate(v.changed_at)}
+          {v.reason ? ` – ${v.reason}` : ""}
+          <div className="muted">
+            {dialogueAttributes(vocabulary)
+              .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, v.data[a.key])}`)
+              .join(" · ")}
+          </div>
+        </li>
+      ))}
+    </ol>
+  );
+}
+
+function RecordForm({ title, person, onCancel, onSaved }: { title: string; person?: PersonOut; onCancel: () => void; onSaved: () => void }) {
+  const { vocabulary } = useVocabulary();
+  const attributes = dialogueAttributes(vocabulary);
+  const start: Record<string, string> = {};
+  const record = (person ?? {}) as Record<string, unknown>;
+  for (const a of attributes) start[a.key] = record[a.key] === null || record[a.key] === undefined ? "" : String(record[a.key]);
+  const [values, setValues] = useState(start);
+  const [externalId, setExternalId] = useState(person?.external_id ?? "");
+  const [notes, setNotes] = useState(person?.notes ?? "");
+  const [reason, setReason] = useState("");
+  const [photo, setPhoto] = useState<File | null>(null);
+  const [error, setError] = useState<unknown>(null);
+  const [busy, setBusy] = useState(false);
+
+  const parse = (a: Attribute, raw: string): unknown => {
+    if (raw === "") return null;
+    if (a.kind === "interval") return Number(raw);
+    const v = a.values.find((x) => String(x.code) === raw);
+    return v ? v.code : raw;
+  };
+
+  const submit = async (event: FormEvent) => {
+    event.preventDefault();
+    setBusy(true);
+    setError(null);
+    try {
+      const body: Record<string, unknown> = {};
+      for (const a of attributes) if (!person || values[a.key] !== start[a.key]) body[a.key] = parse(a, values[a.key]);
+      let saved: PersonOut;
+      if (person) {
+        if (notes !== person.notes) body.notes = notes;
+        saved = await call(updatePerson({ path: { person_id: person.id }, body: { ...body, reason } as never }));
+      } else {
+        saved = await call(createPerson({ body: { ...body, external_id: externalId, notes } as never }));
+      }
+      if (photo) await call(addPersonPhoto({ path: { person_id: saved.id }, body: { photo } }));
+      onSaved();
+    } catch (err) {
+      setError(err);
+      setBusy(false);
+    }
+  };
+
+  return (
+    <form className="card form-grid" onSubmit={submit} aria-label={title}>
+      <h2 className="wide">{title}</h2>
+      {!person ? (
+        <label>
+          External id
+          <input value={externalId} onChange={(e) => setExternalId(e.target.value)} required maxLength={64} autoFocus />
+        </label>
+      ) : null}
+      {attributes.map((a) => (
+        <label key={a.key}>
+          {a.label}
+          {a.kind === "interval" ? (
+            <input
+              type="number"
+              min={a.minimum ?? undefined}
+              max={a.maximum ?? undefined}
+              step={a.unit === "years" ? 1 : 0.1}
+              value={values[a.key]}
+              onChange={(e) => setValues({ ...values, [a.key]: e.target.value })}
+              aria-describedby={`${a.key}-unit`}
+            />
+          ) : (
+            <select value={values[a.key]} onChange={(e) => setValues({ ...values, [a.key]: e.target.value })}>
+              <option value="">unknown</option>
+              {a.values.map((v) => (
+                <option key={String(v.code)} value={String(v.code)}>
+                  {typeof v.code === "number" ? `${v.code}: ` : ""}
+                  {v.label}
+                </option>
+              ))}
+            </select>
+          )}
+          {a.unit ? <small id={`${a.key}-unit`}>{a.unit}</small> : null}
+        </label>
+      ))}
+      <label className="wide">
+        Notes
+        <textarea rows={2} value={notes} onChange={(e) => setNotes(e.target.value)} maxLength={10000} />
+      </label>
+      <label>
+        Add a photo
+        <input type="file" accept="image/jpeg,image/png,image/webp" onChange={(e) => setPhoto(e.target.files?.[0] ?? null)} />
+      </label>
+      {person ? (
+        <label>
+          Reason for the change (kept in the history)
+          <input value={reason} onChange={(e) => setReason(e.target.value)} maxLength={2000} />
+        </label>
+      ) : null}
+      <ErrorMessage error={error} title="The record was not saved" />
+      <div className="buttons wide">
+        <button type="submit" className="primary" disabled={busy}>
+          {busy ? "Saving…" : "Save"}
+        </button>
+        <button type="button" onClick={onCancel}>
+          Cancel
+        </button>
+      </div>
+    </form>
+  );
+}

@@ -1,0 +1,450 @@
+// Possible matches for a case's statements, with why each one matched; answers can be changed and the
+// search run again without taking the statement again (the thesis's refinement loop).
+import { type FormEvent, useEffect, useMemo, useState } from "react";
+import { call, isMissingEndpoint } from "../api";
+import type { StatementOut } from "../client/types.gen";
+import { getCase, listStatements } from "../client/sdk.gen";
+import { CONFIDENCE_LABELS } from "../dialogue/state";
+import {
+  createSketch,
+  listSearchMethods,
+  personComposite,
+  runCaseSearch,
+  runSearch,
+  type SearchOut,
+  type SearchResult,
+} from "../pending";
+import { Link, navigate, useLocation } from "../router";
+import { ErrorMessage, Loading, PageTitle, useAsync } from "../ui";
+import { type Attribute, type Choice, choiceOf, choicesFor, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
+
+const PAGE_SIZES = [10, 20, 30];
+const FETCH_LIMIT = 100;
+const DEFAULT_DISCLAIMER = "These are possible matches for an investigator to review, not identifications.";
+
+type Description = Record<string, unknown>;
+
+export function SearchPage({ caseId }: { caseId: number }) {
+  const { query } = useLocation();
+  const { vocabulary, pictures } = useVocabulary();
+  const theCase = useAsync(() => call(getCase({ path: { case_id: caseId } })), [caseId]);
+  const statements = useAsync(() => call(listStatements({ path: { case_id: caseId }, query: { current_only: true } })), [caseId]);
+  const methods = useAsync(() => listSearchMethods(), []);
+  const wanted = query.get("statement");
+
+  const [selected, setSelected] = useState<number[] | null>(null);
+  const [method, setMethod] = useState("");
+  const [pageSize, setPageSize] = useState(10);
+  const [page, setPage] = useState(0);
+  const [edits, setEdits] = useState<Record<number, Description>>({});
+  const [trustedOnly, setTrustedOnly] = useState(false);
+  const [result, setResult] = useState<SearchOut | null>(null);
+  const [refined, setRefined] = useState(false);
+  const [error, setError] = useState<unknown>(null);
+  const [busy, setBusy] = useState(false);
+
+  const current = useMemo(() => statements.data ?? [], [statements.data]);
+  useEffect(() => {
+    if (!statements.data || selected) return;
+    const one = current.find((s) => String(s.id) === wanted);
+    setSelected(one ? [one.id] : current.map((s) => s.id));
+  }, [statements.data, current, wanted, selected]);
+  useEffect(() => {
+    if (!method && methods.data?.length) setMethod(methods.data.find((m) => m.name === "query")?.name ?? methods.data[0].name);
+  }, [methods.data, method]);
+
+  const attributes = dialogueAttributes(vocabulary);
+  const chosen = current.filter((s) => selected?.includes(s.id));
+  const described = (s: StatementOut): Description => ({ ...s.description, ...(edits[s.id] ?? {}) });
+  const changed = chosen.some((s) => Object.keys(edits[s.id] ?? {}).some((k) => String(edits[s.id][k] ?? "") !== String(s.description[k] ?? "")));
+
+  const search = async (event?: FormEvent) => {
+    event?.preventDefault();
+    if (!chosen.length || !method) return;
+    setBusy(true);
+    setError(null);
+    try {
+      let out: SearchOut;
+      if (!changed && !trustedOnly) {
+        out = await runCaseSearch(caseId, { method, limit: FETCH_LIMIT, statement_ids: chosen.map((s) => s.id) });
+      } else {
+        const descriptions = chosen.map(described);
+        const confidences = chosen.map((s) => s.confidences as Record<string, string>);
+        const trusted = trustedOnly
+          ? attributes.filter((a) => chosen.every((s) => (s.confidences[a.key] ?? "sure") === "sure")).map((a) => a.key)
+          : undefined;
+        out = await runSearch({
+          ...(descriptions.length === 1 ? { description: descriptions[0], confidences: confidences[0] } : { descriptions, confidences }),
+          method,
+          limit: FETCH_LIMIT,
+          ...(trusted ? { trusted } : {}),
+        });
+      }
+      setResult(out);
+      setRefined(changed);
+      setPage(0);
+    } catch (err) {
+      setError(err);
+    } finally {
+      setBusy(false);
+    }
+  };
+
+  if (theCase.error) return <ErrorMessage error={theCase.error} title="The case could not be opened" />;
+  if (!theCase.data || !statements.data) return <Loading what="the case's statements" />;
+  const c = theCase.data;
+  const unavailable = isMissingEndpoint(methods.error);
+
+  return (
+    <section className="search">
+      <p className="crumbs">
+        <Link href="/">Cases</Link> › <Link href={`/cases/${caseId}`}>{c.reference}</Link> › possible matches
+      </p>
+      <PageTitle>Possible matches</PageTitle>
+      {unavailable ? <p className="notice">The search service is not available yet.</p> : <ErrorMessage error={methods.error} />}
+      {current.length === 0 ? (
+        <p>
+          This case has no statement yet. <Link href={`/cases/${caseId}/statement`}>Take a statement</Link> first.
+        </p>
+      ) : (
+        <form className="card search-form" onSubmit={search}>
+          <fieldset>
+            <legend>Statements to search with</legend>
+            {current.map((s) => (
+              <label key={s.id} className="check">
+                <input
+                  type="checkbox"
+                  checked={selected?.includes(s.id) ?? false}
+                  onChange={(e) => setSelected((sel) => (e.target.checked ? [...(sel ?? []), s.id] : (sel ?? []).filter((id) => id !== s.id)))}
+                />
+                {s.witness} <span className="muted">(version {s.version}, {s.viewing_condition})</span>
+              </label>
+            ))}
+            {chosen.length > 1 ? <p className="muted">Several witnesses of one person: their statements are fused into one ranking.</p> : null}
+          </fieldset>
+          <div className="form-row">
+            <label>
+              Method
+              <select value={method} onChange={(e) => setMethod(e.target.value)} aria-describedby="method-help">
+                {(methods.data ?? []).map((m) => (
+                  <option key={m.name} value={m.name}>
+                    {m.name}
+                  </option>
+                ))}
+              </select>
+            </label>
+            <label>
+              Possible matches per page
+              <select value={pageSize} onChange={(e) => { setPageSize(Number(e.target.value)); setPage(0); }}>
+                {PAGE_SIZES.map((n) => (
+                  <option key={n} value={n}>
+                    {n}
+                  </option>
+                ))}
+              </select>
+            </label>
+            <label className="check">
+              <input type="checkbox" checked={trustedOnly} onChange={(e) => setTrustedOnly(e.target.checked)} />
+              Compare only the answers the witness was sure of (trusted attributes)
+            </label>
+          </div>
+          <p id="method-help" className="muted">
+            {methods.data?.find((m) => m.name === method)?.description}
+          </p>
+          <Refine vocabulary={vocabulary} attributes={attributes} statements={chosen} edits={edits} setEdits={setEdits} choices={(a) => choicesFor(vocabulary, pictures, a)} />
+          <div className="buttons">
+            <button type="submit" className="primary" disabled={busy || !chosen.length || !method}>
+              {busy ? "Searching…" : result ? "Search again" : "Search"}
+            </button>
+            {changed ? (
+              <button type="button" onClick={() => setEdits({})}>
+                Undo the changed answers
+              </button>
+            ) : null}
+            {chosen.length === 1 ? <SketchButton caseId={caseId} statement={chosen[0]} description={described(chosen[0])} /> : null}
+          </div>
+        </form>
+      )}
+      <ErrorMessage error={error} title="The search failed" />
+      {result ? <Results result={result} page={page} pageSize={pageSize} setPage={setPage} refined={refined} /> : null}
+    </section>
+  );
+}
+
+function Refine({ vocabulary, attributes, statements, edits, setEdits, choices }: {
+  vocabulary: Vocabulary;
+  attributes: Attribute[];
+  statements: StatementOut[];
+  edits: Record<number, Description>;
+  setEdits: (e: Record<number, Description>) => void;
+  choices: (a: Attribute) => Choice[];
+}) {
+  if (!statements.length) return null;
+  return (
+    <details className="refine">
+      <summary>Change answers and search again</summary>
+      <p className="muted">A changed answer is used for this search only; the statement itself stays as the witness gave it.</p>
+      <div className="table-wrap">
+        <table>
+          <thead>
+            <tr>
+              <th scope="col">Attribute</th>
+              {statements.map((s) => (
+                <th scope="col" key={s.id}>
+                  {s.witness}
+                </th>
+              ))}
+            </tr>
+          </thead>
+          <tbody>
+            {attributes.map((a) => {
+              const options = choices(a);
+              return (
+                <tr key={a.key}>
+                  <th scope="row">{a.label}</th>
+                  {statements.map((s) => {
+                    const value = edits[s.id]?.[a.key] !== undefined ? edits[s.id][a.key] : s.description[a.key];
+                    const original = s.description[a.key];
+                    const current = choiceOf(vocabulary, a, options, value as never);
+                    const isEdited = edits[s.id]?.[a.key] !== undefined && String(edits[s.id][a.key] ?? "") !== String(original ?? "");
+                    return (
+                      <td key={s.id} className={isEdited ? "edited" : ""}>
+                        <select
+                          aria-label={`${a.label} for ${s.witness}`}
+                          value={value === null || value === undefined ? "" : a.kind === "interval" && current ? String(current.value) : String(value)}
+                          onChange={(e) => {
+                            const raw = e.target.value;
+                            const choice = options.find((o) => String(o.value) === raw);
+                            setEdits({ ...edits, [s.id]: { ...(edits[s.id] ?? {}), [a.key]: raw === "" ? null : choice ? choice.value : raw } });
+                          }}
+                        >
+                          <option value="">unknown</option>
+                          {a.kind === "interval" && value !== null && value !== undefined && (!current || String(current.value) !== String(value)) ? (
+                            <option value={String(value)}>{valueLabel(vocabulary, a.key, value)}</option>
+                          ) : null}
+                          {options.map((o) => (
+                            <option key={String(o.value)} value={String(o.value)}>
+                              {o.number}: {o.label}
+                            </option>
+                          ))}
+                        </select>
+                        {s.confidences[a.key] && s.confidences[a.key] !== "sure" ? (
+                          <small className="muted"> {CONFIDENCE_LABELS[String(s.confidences[a.key])]}</small>
+                        ) : null}
+                        {isEdited ? <small className="edited-note"> changed (was {valueLabel(vocabulary, a.key, original)})</small> : null}
+                      </td>
+                    );
+                  })}
+                </tr>
+              );
+            })}
+          </tbody>
+        </table>
+      </div>
+    </details>
+  );
+}
+
+function SketchButton({ caseId, statement, description }: { caseId: number; statement: StatementOut; description: Description }) {
+  const [error, setError] = useState<unknown>(null);
+  const [busy, setBusy] = useState(false);
+  const start = async () => {
+    setBusy(true);
+    setError(null);
+    try {
+      const job = await createSketch({ description, case_id: caseId, statement_id: statement.id });
+      navigate(`/sketches/${job.id}`);
+    } catch (err) {
+      setError(err);
+      setBusy(false);
+    }
+  };
+  return (
+    <>
+      <button type="button" onClick={start} disabled={busy}>
+        {busy ? "Starting…" : "Draw a sketch of this description"}
+      </button>
+      <ErrorMessage error={error} title="The sketch could not start" />
+    </>
+  );
+}
+
+function Results({ result, page, pageSize, setPage, refined }: {
+  result: SearchOut;
+  page: number;
+  pageSize: number;
+  setPage: (p: number) => void;
+  refined: boolean;
+}) {
+  const total = result.results.length;
+  const pages = Math.max(1, Math.ceil(total / pageSize));
+  const shown = result.results.slice(page * pageSize, page * pageSize + pageSize);
+  return (
+    <section className="results" aria-labelledby="results-title">
+      <h2 id="results-title">
+        {total} possible match{total === 1 ? "" : "es"} <span className="muted">({result.method}{refined ? ", with changed answers" : ""})</span>
+      </h2>
+      <p className="disclaimer" role="note">
+        {result.disclaimer || DEFAULT_DISCLAIMER}
+      </p>
+      <Stats stats={result.stats} />
+      {total === 0 ? <p>No possible match. Change an answer and search again, or draw a sketch of the description.</p> : null}
+      <ol className="matches" start={page * pageSize + 1}>
+        {shown.map((r) => (
+          <MatchCard key={`${r.rank}-${r.person.id}`} result={r} />
+        ))}
+      </ol>
+      {pages > 1 ? (
+        <nav className="pager" aria-label="Pages of possible matches">
+          <button type="button" onClick={() => setPage(page - 1)} disabled={page === 0}>
+            Previous {pageSize}
+          </button>
+          <span aria-live="polite">
+            Page {page + 1} of {pages}
+          </span>
+          <button type="button" onClick={() => setPage(page + 1)} disabled={page + 1 >= pages}>
+            Next {pageSize}
+          </button>
+        </nav>
+      ) : null}
+    </section>
+  );
+}
+
+function Stats({ stats }: { stats?: Record<string, unknown> }) {
+  if (!stats || !Object.keys(stats).length) return null;
+  return (
+    <details className="stats">
+      <summary>About this search</summary>
+      <dl>
+        {Object.entries(stats).map(([k, v]) => (
+          <div key={k}>
+            <dt>{k.replace(/_/g, " ")}</dt>
+            <dd>{short(v)}</dd>
+          </div>
+        ))}
+      </dl>
+    </details>
+  );
+}
+
+function short(value: unknown): string {
+  if (value === null || value === undefined) return "–";
+  if (typeof value === "number") return Number.isInteger(value) ? String(value) : value.toFixed(3);
+  if (typeof value === "string" || typeof value === "boolean") return String(value);
+  return JSON.stringify(value);
+}
+
+function MatchCard({ result }: { result: SearchResult }) {
+  const { vocabulary } = useVocabulary();
+  const person = result.person;
+  const photo = person.photos?.[0]?.url;
+  const [pictureFailed, setPictureFailed] = useState(false);
+  return (
+    <li className="card match" data-rank={result.rank}>
+      <figure>
+        {!pictureFailed ? (
+          <img
+            src={photo ?? personComposite(person.id)}
+            alt={photo ? `Photo of record ${person.external_id}` : `Composite drawn from record ${person.external_id} (no photo on file)`}
+            width={120}
+            height={156}
+            onError={() => setPictureFailed(true)}
+          />
+        ) : (
+          <div className="no-picture">no picture</div>
+        )}
+        <figcaption>{photo ? "photo" : "composite"}</figcaption>
+      </figure>
+      <div className="match-body">
+        <h3>
+          <span className="rank">#{result.rank}</span> {person.external_id}
+          <span className="score" title="score of the method, 0 to 1">
+            score {result.score.toFixed(3)}
+          </span>
+        </h3>
+        <p className="record-line">
+          {dialogueAttributes(vocabulary)
+            .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, person[a.key])}`)
+            .join(" · ")}
+        </p>
+        <Explanation explanation={result.explanation} />
+      </div>
+    </li>
+  );
+}
+
+const LIST_KEYS = ["agreed", "disagreed"] as const;
+
+/** Why a record is a possible match: the answers that agreed and disagreed, and what was not compared. */
+function Explanation({ explanation, heading }: { explanation: Record<string, unknown>; heading?: string }) {
+  const { vocabulary } = useVocabulary();
+  if (!explanation || typeof explanation !== "object") return null;
+  const witnesses = Array.isArray(explanation.witnesses) ? (explanation.witnesses as Record<string, unknown>[]) : null;
+  const notCompared = (explanation.not_compared ?? explanation.not_used) as Record<string, string> | undefined;
+  const filters = explanation.filters as Record<string, { applied?: boolean; passed?: boolean; difference?: number; window?: number; reason?: string }> | undefined;
+  const contributions = explanation.contributions as Record<string, unknown> | undefined;
+  const rest = Object.entries(explanation).filter(
+    ([k]) => !["witnesses", "not_compared", "not_used", "filters", "contributions", "compared", "rules", ...LIST_KEYS].includes(k),
+  );
+  return (
+    <div className="explanation">
+      {heading ? <h4>{heading}</h4> : null}
+      {LIST_KEYS.map((key) => {
+        const list = explanation[key];
+        if (!Array.isArray(list)) return null;
+        return (
+          <p key={key} className={key}>
+            <strong>{key === "agreed" ? "Agreed" : "Disagreed"}:</strong>{" "}
+            {list.length ? list.map((k) => answerVsRecord(vocabulary, String(k), contributions)).join(", ") : "none"}
+          </p>
+        );
+      })}
+      {filters ? (
+        <p className="filters">
+          <strong>Filters:</strong>{" "}
+          {Object.entries(filters)
+            .map(([k, f]) =>
+              `${labelOf(vocabulary, k)} ${!f.applied ? `not applied${f.reason ? ` (${f.reason})` : ""}` : f.passed ? "passed" : "failed"}${
+                f.difference !== undefined ? ` (off by ${f.difference}, window ±${f.window})` : ""
+              }`,
+            )
+            .join("; ")}
+        </p>
+      ) : null}
+      {notCompared && Object.keys(notCompared).length ? (
+        <p className="not-compared">
+          <strong>Not compared:</strong>{" "}
+          {Object.entries(notCompared)
+            .map(([k, why]) => `${labelOf(vocabulary, k)} (${why})`)
+            .join(", ")}
+        </p>
+      ) : null}
+      {witnesses
+        ? witnesses.map((w, i) => <Explanation key={i} explanation={w} heading={`Statement ${i + 1}`} />)
+        : null}
+      {rest.length ? (
+        <details>
+          <summary>Details</summary>
+          <dl className="details">
+            {rest.map(([k, v]) => (
+              <div key={k}>
+                <dt>{k.replace(/_/g, " ")}</dt>
+                <dd>{short(v)}</dd>
+              </div>
+            ))}
+          </dl>
+        </details>
+      ) : null}
+    </div>
+  );
+}
+
+function answerVsRecord(vocabulary: Vocabulary, key: string, contributions?: Record<string, unknown>): string {
+  const c = contributions?.[key] as { answer?: unknown; record?: unknown } | undefined;
+  const label = labelOf(vocabulary, key);
+  if (c && typeof c === "object" && "record" in c) {
+    return `${label} (said ${valueLabel(vocabulary, key, c.answer)}, record ${valueLabel(vocabulary, key, c.record)})`;
+  }
+  return label;
+}

@@ -1,0 +1,174 @@
+"""End-to-end fixtures: the real server on a fresh SQLite database, driven by Debian's Chromium.
+
+One server per test session (migrate, seed, serve with the embedded worker), one browser; each test gets
+a new browser context (its own cookies) and leaves screenshots in test-artifacts/screenshots/.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+DIST = ROOT / "frontend" / "dist"
+AXE = ROOT / "frontend" / "node_modules" / "axe-core" / "axe.min.js"
+SCREENSHOTS = ROOT / "test-artifacts" / "screenshots"
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--no-first-run", "--disable-quic"]
+PASSWORD = "e2e-password-0123"
+TABLET = {"width": 768, "height": 1024}
+DESKTOP = {"width": 1280, "height": 900}
+
+
+@dataclass
+class Server:
+    url: str
+    data_dir: Path
+    process: subprocess.Popen
+
+    def api(self, method: str, path: str, body: object | None = None, *, token: str | None = None,
+            content_type: str = "application/json") -> tuple[int, object]:
+        """A direct API call (test set-up only; the tests themselves go through the browser)."""
+        data = None
+        headers = {"Accept": "application/json"}
+        if body is not None:
+            data = body.encode() if isinstance(body, str) else json.dumps(body).encode()
+            headers["Content-Type"] = content_type
+        if token:
+            headers["Authorization"] = f"Bearer {token}"
+        request = urllib.request.Request(self.url + path, data=data, method=method, headers=headers)
+        try:
+            with urllib.request.urlopen(request, timeout=30) as response:
+                raw = response.read()
+                return response.status, json.loads(raw) if raw else None
+        except urllib.error.HTTPError as error:
+            raw = error.read()
+            return error.code, json.loads(raw) if raw else None
+
+    def token(self, username: str) -> str:
+        request = urllib.request.Request(
+            self.url + "/api/auth/token", method="POST",
+            data=f"username={username}&password={PASSWORD}".encode(),
+            headers={"Content-Type": "application/x-www-form-urlencoded"})
+        with urllib.request.urlopen(request, timeout=30) as response:
+            return json.loads(response.read())["access_token"]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="session")
+def server() -> Iterator[Server]:
+    if not (DIST / "index.html").is_file():
+        pytest.fail("frontend/dist is not built: run `make frontend/dist/index.html` (make test does it)")
+    tmp = Path(tempfile.mkdtemp(prefix="eyewitness-e2e-"))
+    env = {k: v for k, v in os.environ.items() if not k.startswith("EYEWITNESS_")}
+    env.update({
+        "DATABASE_URL": f"sqlite:///{tmp / 'e2e.db'}",
+        "EYEWITNESS_DATA_DIR": str(tmp / "var"),
+        "EYEWITNESS_INITIAL_PASSWORD": PASSWORD,
+        "EYEWITNESS_FRONTEND_DIST": str(DIST),
+        "EYEWITNESS_EMBEDDED_WORKER": "true",
+        "EYEWITNESS_ENVIRONMENT": "development",
+        "MUJOCO_GL": env.get("MUJOCO_GL", "disable"),
+    })
+    python = sys.executable
+    log = open(tmp / "server.log", "w")  # noqa: SIM115 - closed at teardown
+    for command in (["migrate"], ["seed"]):
+        subprocess.run([python, "-m", "app", *command], cwd=ROOT, env=env, check=True, stdout=log, stderr=log,
+                       timeout=180)
+    port = _free_port()
+    process = subprocess.Popen([python, "-m", "app", "serve", "--host", "127.0.0.1", "--port", str(port)],
+                               cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 60
+    while True:
+        if process.poll() is not None:
+            log.flush()
+            pytest.fail(f"the server exited ({process.returncode}):\n{(tmp / 'server.log').read_text()[-3000:]}")
+        try:
+            with urllib.request.urlopen(url + "/api/health", timeout=2) as response:
+                if response.status == 200:
+                    break
+        except OSError:
+            pass
+        if time.monotonic() > deadline:
+            process.kill()
+            pytest.fail(f"the server did not answer /api/health:\n{(tmp / 'server.log').read_text()[-3000:]}")
+        time.sleep(0.3)
+    yield Server(url, tmp / "var", process)
+    process.terminate()
+    try:
+        process.wait(timeout=15)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait(timeout=5)
+    log.close()
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def browser():
+    if not Path(CHROMIUM).exists():
+        pytest.fail(f"{CHROMIUM} is missing: `apt-get install -y chromium` (make test does it)")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield browser
+        browser.close()
+
+
+def _new_page(browser, server: Server, viewport: dict):
+    context = browser.new_context(base_url=server.url, viewport=viewport, locale="en-GB")
+    context.set_default_timeout(10_000)
+    page = context.new_page()
+    page.console_errors = []  # type: ignore[attr-defined]
+    page.on("console", lambda m: m.type == "error" and page.console_errors.append(m.text))  # type: ignore[attr-defined]
+    page.on("pageerror", lambda e: page.console_errors.append(str(e)))  # type: ignore[attr-defined]
+    return context, page
+
+
+@pytest.fixture
+def page(browser, server):
+    context, page = _new_page(browser, server, DESKTOP)
+    yield page
+    context.close()
+
+
+@pytest.fixture
+def tablet_page(browser, server):
+    context, page = _new_page(browser, server, TABLET)
+    yield page
+    context.close()
+
+
+@pytest.fixture(scope="session")
+def axe_source() -> str:
+    if not AXE.is_file():
+        pytest.fail("frontend/node_modules/axe-core is missing: run `npm ci` in frontend/ (make test does it)")
+    return AXE.read_text()
+
+
+def screenshot(page, name: str) -> Path:
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    path = SCREENSHOTS / f"{name}.png"
+    page.screenshot(path=str(path), full_page=True)
+    return path
