@@ -1,10 +1,10 @@
 """From board strokes to the arm's moves: pen-tip targets, inverse kinematics of the pen, moves.
 
 Pen-tip targets. A stroke point (x, y) of the board frame becomes the pen-tip target
-(x, y, tip_radius - press_depth) in board coordinates: the tip sphere's centre sits `press_depth`
-below the surface, so the servo keeps a light pressure on the paper (the arm's servo stiffness acts
-as the spring of a spring-loaded pen holder) and small tracking errors normal to the board do not
-lift the pen. Pen-up moves lift `lift` metres straight up the normal, travel at that height with
+(x, y, tip_radius - press_depth) in board coordinates: the tip ball's centre is aimed `press_depth`
+below the surface, so the pen slides that far back into its compliant grip (mjcf.Pen.spring) and
+presses on the paper with ~0.1 N, and small tracking errors normal to the board neither lift the
+pen nor bend the arm. Pen-up moves lift `lift` metres straight up the normal, travel at that height with
 keyframes every `travel_spacing` metres (a straight joint-space move between far-apart keyframes
 would bow towards the board) and come straight down onto the next stroke.
 
@@ -15,7 +15,12 @@ a tool offset, `pen_ik` reaches the tip by a fixed-point iteration on top of it:
 gripper target by the remaining tip error, repeat. It converges in a few rounds wherever the
 orientation changes smoothly with the target (the IK's posture term sees to that) and is reported
 per point (`position_error`, `reachable`), never silently. The null-space posture is
-`PEN_DRAWING_POSTURE`: the pen vertical over the default board's centre.
+`PEN_DRAWING_POSTURE`: the pen vertical over the default drawing area's centre.
+Known limit: close to the arm's shortest reach (RElbowRoll at its 1.545 rad limit) the r_gripper IK
+switches between two wrist solutions from one round to the next and the iteration does not settle;
+such targets come back unreachable (DEFAULT_DRAWING_AREA keeps clear of them). A tool offset in
+the kinematics IK itself (the r_gripper offset replaced by Pen.tool_offset, whose y is 0 as
+fk.py's closed forms need) would solve the tip directly and remove this adapter.
 """
 
 from __future__ import annotations
@@ -34,7 +39,8 @@ from app.simulation.trajectory import Move
 # drawing area, torso (0.165, -0.095, -0.001) m, for the default Pen; found once by a position +
 # pen-direction least-squares solve (tests/simulation check it still holds).
 PEN_DRAWING_POSTURE = np.array([0.601, -0.476, 0.519, 1.219, -0.565])
-IK_TOLERANCE = 1e-5  # m, as the kinematics API's POSITION_TOLERANCE
+IK_TOLERANCE = 1e-5  # m, iteration target, as the kinematics API's POSITION_TOLERANCE
+REACH_TOLERANCE = 1e-4  # m, a target counts as reached within this (a tenth of the ink's tolerance)
 
 
 @dataclass(frozen=True)
@@ -97,7 +103,7 @@ def pen_ik(targets: np.ndarray, model: mujoco.MjModel, pen: Pen | None = None,
         active[idx] = (dist > tolerance) & (step[idx] > 1e-3)
         if not active.any():
             break
-    return PenIKResult(angles=best_q, position_error=best_err, reachable=best_err <= tolerance * 10,
+    return PenIKResult(angles=best_q, position_error=best_err, reachable=best_err <= REACH_TOLERANCE,
                        rounds=rounds)
 
 

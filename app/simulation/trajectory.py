@@ -187,6 +187,9 @@ def time_parameterize(moves: list[Move], limits: Limits | None = None) -> Trajec
     for i, move in enumerate(moves):
         if i > 0 and not np.allclose(move.angles[0], moves[i - 1].angles[-1], atol=1e-9):
             raise ValueError(f"move {i} does not start where move {i - 1} ends")
+        if (i > 0 and with_points
+                and not np.allclose(move.points[0], moves[i - 1].points[-1], atol=1e-9)):
+            raise ValueError(f"move {i}'s pen-tip points do not start where move {i - 1}'s end")
         if len(move.angles) < 2:
             continue
         q, p = _subdivide(move.angles, move.points if with_points else None, vel, limits.max_piece)

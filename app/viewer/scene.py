@@ -106,9 +106,12 @@ def record_scene(result: SimulationResult, board: BoardPlacement, pen: Pen | Non
     try:
         scene = server.scene
         scene.set_up_direction("+z")
-        centre = board.to_torso(np.array([[board.width / 2, board.height / 2, 0.0]]))[0]
-        server.initial_camera.position = tuple(centre + np.array([0.10, -0.20, 0.13]))
-        server.initial_camera.look_at = tuple(centre + np.array([-0.03, 0.0, 0.03]))
+        # Frame the drawing and the arm above it: look from the robot's front right, down at the strokes.
+        drawn_at = (np.vstack(result.planned_strokes).mean(axis=0) if result.planned_strokes
+                    else board.centre)
+        centre = board.to_torso(np.array([[*drawn_at[:2], 0.0]]))[0]
+        server.initial_camera.position = tuple(centre + np.array([0.09, -0.17, 0.12]))
+        server.initial_camera.look_at = tuple(centre + np.array([-0.04, 0.0, 0.03]))
         server.initial_camera.near = 0.005
 
         board_mid = board.to_torso(np.array([[board.width / 2, board.height / 2, -board.thickness / 2]]))[0]
