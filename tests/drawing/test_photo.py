@@ -167,3 +167,15 @@ def test_detector_finds_the_face_again_when_shifted_and_scaled():
     x, y, w, h = faces[0][0]
     # the face of the 512 image at ~(225, 122) -> scaled 0.75 and moved by (450, 250)
     assert abs(x + w / 2 - (450 + 225 * 0.75)) < 25 and abs(y + h / 2 - (250 + 122 * 0.75)) < 25
+
+
+def test_a_large_photo_is_decoded_reduced_and_the_box_reported_in_its_own_pixels(face_result):
+    image = cv2.imdecode(np.frombuffer(FACE, np.uint8), cv2.IMREAD_COLOR)
+    big = cv2.resize(image, (2560, 2560), interpolation=cv2.INTER_CUBIC)
+    ok, jpeg = cv2.imencode(".jpg", big, [cv2.IMWRITE_JPEG_QUALITY, 80])
+    grey, header = photo.decode_grey(jpeg.tobytes())
+    assert (header.width, header.height) == (2560, 2560) and grey.shape == (1280, 1280)  # decoded at 1/2
+    result = photo_strokes(jpeg.tobytes())
+    x, y, w, h = result.face_box
+    x0, y0, w0, h0 = face_result.face_box
+    assert abs(x - 5 * x0) < 40 and abs(y - 5 * y0) < 40 and abs(w - 5 * w0) < 60
