@@ -134,8 +134,9 @@ class EvaluationResult:
                             "shift_probability": simulator.SHIFT_PROBABILITY}
         return out
 
-    def to_json(self, indent: int | None = 2) -> str:
-        return json.dumps(self.to_dict(), indent=indent)
+    def to_json(self) -> dict[str, Any]:
+        """The result as plain JSON types (``json.dumps`` it): results, thesis reference, simulator parameters."""
+        return json.loads(json.dumps(self.to_dict()))
 
     def format_table(self) -> str:
         head = (f"{'method':<26}{'condition':<10}{'n':>5}{'top-1':>8}{'top-10':>8}{'top-20':>8}{'top-30':>8}"

@@ -30,7 +30,7 @@ def test_every_method_condition_and_fusion_is_reported(result):
 def test_table_and_json_carry_the_thesis_reference(result):
     table = result.format_table()
     assert "thesis roughset" in table and "92.29" in table and "47.28" in table and "2.33" in table
-    data = json.loads(result.to_json())
+    data = json.loads(json.dumps(result.to_json()))  # plain JSON types, as the CLI prints them
     assert data["thesis_reference"] == THESIS_REFERENCE
     assert {row["method"] for row in data["results"]} == {"query", "witness_model", "oracle"}
     assert "top10" in data["results"][0]["top"]

@@ -113,6 +113,7 @@ def _index_size(key: str) -> int:
         return len(HEIGHT_GRID) + 1
     return CATEGORICAL_SIZES[CATEGORICAL_KEYS.index(key)] + 1
 
+
 Answer = tuple[int | float, int, int]  # (answer code or value, condition index, confidence code)
 
 
@@ -138,7 +139,7 @@ def _off_diagonal_prior(size: int, ordinal: bool) -> np.ndarray:
     """(K+1, K+1) rows v -> answer a != v, the shape errors take with no data."""
     codes = np.arange(1, size + 1)
     p = np.zeros((size + 1, size + 1))
-    p[1:, 1:] = np.exp(-np.abs(codes[:, None] - codes[None, :]) + 1.0) if ordinal else 1.0
+    p[1:, 1:] = np.exp(-np.abs(codes[:, None] - codes[None, :])) if ordinal else 1.0
     np.fill_diagonal(p, 0.0)
     return _normalise_rows(p)
 
@@ -210,10 +211,7 @@ def _fit_latent(k: int, r_person: np.ndarray, slot: np.ndarray, a: np.ndarray, c
     resp = np.zeros((len(a), K1))
     resp[np.arange(len(a)), r_view] = 1.0
     resp[r_view == 0] = 0.0
-    acc = np.full((_N_COND, 3, K1), 0.5)
-    err = np.repeat(e_prior[None], _N_COND, axis=0)
     q = np.full(K1, _Q_PRIOR)
-    F = e_prior.copy()
     record_freq = np.bincount(r_person.astype(np.int64), minlength=K1)[:K1].astype(np.float64)
     record_freq[0] = 0
     record_freq = (record_freq + 1e-9) / (record_freq.sum() + 1e-9 * K1)
