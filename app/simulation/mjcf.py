@@ -26,12 +26,18 @@ centres of mass); this module only adds what a physics model needs on top:
 Angles are written in radians with `<compiler angle="radian"/>`: MuJoCo's default is degrees, which
 silently shrinks every URDF range to a sliver.
 
-Pen design (how a drawing point becomes an IK target): the pen is rigid in the hand, `length` metres
-along `axis` (r_gripper frame, default -z: out of the bottom of the fist, pointing down when the arm
-is held forward). Its tip is therefore a fixed point of the hand: the tool point in the r_wrist frame
-is GRIPPER_OFFSET + length * axis (`Pen.tool_offset`). Position-only IK of that tool point puts the
-tip on the drawing point whatever the hand's orientation; the orientation then follows from the IK's
-warm start, and the pen tilt from the board normal is measured (`pen_tilt_deg`) rather than imposed.
+Pen design (how a drawing point becomes an IK target): the pen is fixed in the hand (but for its
+few millimetres of give along its own axis), `length` metres along `axis` (r_gripper frame, default
+-z: out of the bottom of the fist, pointing down when the arm is held forward; 4 cm, which leaves
+the widest reachable band on a table level with the torso origin). Its tip is therefore a fixed
+point of the hand: the tool point in the r_wrist frame is GRIPPER_OFFSET + length * axis
+(`Pen.tool_offset`, with y = 0 like GRIPPER_OFFSET). Position-only IK of that tool point puts the
+tip on the drawing point whatever the hand's orientation; the orientation follows from the IK's
+posture term, and the pen tilt from the board normal is measured (`pen_tilt_deg`), not imposed.
+
+Time step: 2 ms with the implicitfast integrator (the servo damping is integrated implicitly). The
+drawn trace is the same as at 0.5 ms to within 0.01 mm (tests/benchmarks/bench_simulation.py);
+implicitfast still draws the same at 4 ms, where MuJoCo's Euler integrator goes unstable.
 """
 
 from __future__ import annotations

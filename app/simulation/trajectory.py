@@ -6,7 +6,7 @@ a stroke (pen down, on the board) or a pen-up move (lift off the stroke end, tra
 height, approach the next stroke start). Between keyframes the joints move linearly in time, as the
 simulator and (closely enough, at keyframes a few centimetres of joint travel apart) NAOqi do.
 
-Time law, per move (the thesis gives none; section 4.4 only says the joints are PID-driven):
+Time law, per move (the thesis gives none; section 4.5 only says each joint is PID-driven):
 1. the path is cut into pieces of at most `Limits.max_piece` seconds-at-full-speed, so every piece
    can be given its own speed (a long travel needs room to accelerate and brake);
 2. each piece gets a speed cap from the joint velocity limits, VELOCITY_LIMIT * safety_fraction
@@ -19,6 +19,7 @@ Time law, per move (the thesis gives none; section 4.4 only says the joints are 
 4. the keyframe accelerations are then measured as a keyframe-player sees them (change of the
    piecewise-constant joint velocity over the mean of the two piece durations) and any keyframe still
    over `acceleration` is slowed down and the passes rerun, so the bound holds on the output exactly.
+Defaults: safety fraction 0.3, 8 rad/s^2 on every joint, pen 3 cm/s on paper and 10 cm/s in the air.
 """
 
 from __future__ import annotations

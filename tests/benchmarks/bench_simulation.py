@@ -106,7 +106,8 @@ def report(f: dict) -> None:
     for key, s in f.items():
         if key.startswith("sim_"):
             print(f"{key[4:]:>9} {s['wall_s']:8.3f} {s['steps']:7d} {s['us_per_step']:8.1f} "
-                  f"{s['wall_per_simulated_s']:9.4f} {s['trace_mean_error_mm']:8.3f} {s['trace_max_error_mm']:7.3f} "
+                  f"{s['wall_per_simulated_s']:9.4f} {s['trace_mean_error_mm']:8.3f} "
+                  f"{s['trace_max_error_mm']:7.3f} "
                   f"{s['coverage']:6.3f} {s['contact_runs']:5d}")
     print(f"shipped 2 ms vs baseline 0.5 ms: {f['speedup_vs_baseline']:.2f}x faster")
     print(f"outputs (svg {f['svg_bytes']} B, png {f['png_bytes']} B, json {f['json_bytes']} B) "

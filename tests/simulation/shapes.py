@@ -27,7 +27,8 @@ def square_and_circle() -> list[np.ndarray]:
     return [square((cx - 0.035, cy), 0.03), circle((cx + 0.025, cy), 0.015)]
 
 
-def fit_to_area(strokes: list[np.ndarray], area=DEFAULT_DRAWING_AREA, flip_y: bool = True) -> list[np.ndarray]:
+def fit_to_area(strokes: list[np.ndarray], area=DEFAULT_DRAWING_AREA,
+                flip_y: bool = True) -> list[np.ndarray]:
     """Picture strokes (any units, y down if flip_y) scaled uniformly into the board area, centred."""
     allp = np.vstack(strokes)
     lo, hi = allp.min(axis=0), allp.max(axis=0)
