@@ -73,6 +73,22 @@ def get_sessionmaker() -> sessionmaker[Session]:
     return sessionmaker(bind=get_engine(), expire_on_commit=False, autoflush=False)
 
 
+@lru_cache
+def get_read_sessionmaker() -> sessionmaker[Session]:
+    """Sessions for reading only: on SQLite they begin DEFERRED and never wait for, or block, writers."""
+    return sessionmaker(bind=get_engine().execution_options(read_only=True), expire_on_commit=False,
+                        autoflush=False)
+
+
+def get_read_session() -> Iterator[Session]:
+    session = get_read_sessionmaker()()
+    try:
+        yield session
+    finally:
+        session.rollback()
+        session.close()
+
+
 def get_session() -> Iterator[Session]:
     session = get_sessionmaker()()
     try:
@@ -100,3 +116,6 @@ def session_scope() -> Iterator[Session]:
 
 
 SessionDep = Annotated[Session, Depends(get_session)]
+# Reads that must not hold SQLite's write lock (authentication, search): the request's writes still go
+# through SessionDep, in one short IMMEDIATE transaction at the end.
+ReadSessionDep = Annotated[Session, Depends(get_read_session)]

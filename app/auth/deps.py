@@ -10,9 +10,9 @@ from fastapi.security import OAuth2PasswordBearer
 
 from app.audit.service import Actor, record
 from app.auth.models import AuthToken, User
-from app.auth.service import authenticate
+from app.auth.service import authenticate, touch
 from app.config import get_settings
-from app.db import SessionDep
+from app.db import ReadSessionDep, SessionDep
 from app.errors import Forbidden, Unauthorized
 
 ROLE_RANK = {"officer": 1, "analyst": 2, "admin": 3}
@@ -37,7 +37,7 @@ def client_ip(request: Request) -> str:
     return request.client.host if request.client else ""
 
 
-def get_principal(request: Request, session: SessionDep,
+def get_principal(request: Request, session: SessionDep, reader: ReadSessionDep,
                   bearer: Annotated[str | None, Depends(oauth2_scheme)]) -> Principal:
     token = bearer
     if not token:
@@ -47,7 +47,9 @@ def get_principal(request: Request, session: SessionDep,
             raise Forbidden("Cookie sessions need the X-Requested-With header on changes (CSRF protection).")
     if not token:
         raise Unauthorized()
-    user, row = authenticate(session, token)
+    user, row, due = authenticate(reader, token)
+    if due:  # at most once a minute per session: the idle clock
+        touch(session, row.id)
     principal = Principal(user, row, Actor(user.id, user.username, client_ip(request)))
     request.state.principal = principal
     return principal

@@ -37,7 +37,7 @@ def login_session(request: Request, response: Response, session: SessionDep, bod
     response.set_cookie(settings.cookie_name, value, httponly=True, samesite="strict",
                         secure=settings.cookie_secure, path="/api",
                         max_age=settings.token_absolute_hours * 3600)
-    row = service.authenticate(session, value)[1]
+    row = service.authenticate(session, value)[1]  # the new session row, from this transaction
     return SessionOut(user=UserOut.model_validate(user), expires_at=row.expires_at,
                       idle_minutes=settings.token_idle_minutes)
 

@@ -113,7 +113,8 @@ def login(session: Session, username: str, password: str, client_ip: str, user_a
     return token, user
 
 
-def authenticate(session: Session, token: str) -> tuple[User, AuthToken]:
+def authenticate(session: Session, token: str) -> tuple[User, AuthToken, bool]:
+    """(user, session row, whether last_used_at is due a refresh); raises Unauthorized. Reads only."""
     settings = get_settings()
     now = utcnow()
     row = session.scalar(select(AuthToken).where(AuthToken.token_hash == token_digest(token)))
@@ -127,13 +128,15 @@ def authenticate(session: Session, token: str) -> tuple[User, AuthToken]:
     user = session.get(User, row.user_id)
     if user is None or not user.is_active:
         raise Unauthorized("This account is disabled; ask an administrator.")
-    if now - row.last_used_at >= _TOUCH_EVERY:
-        row.last_used_at = now
-    return user, row
+    return user, row, now - row.last_used_at >= _TOUCH_EVERY
+
+
+def touch(session: Session, token_id: int) -> None:
+    session.execute(update(AuthToken).where(AuthToken.id == token_id).values(last_used_at=utcnow()))
 
 
 def logout(session: Session, token_row: AuthToken, actor: Actor) -> None:
-    token_row.revoked_at = utcnow()
+    session.execute(update(AuthToken).where(AuthToken.id == token_row.id).values(revoked_at=utcnow()))
     record(session, actor, "auth.logout", object_type="user", object_id=token_row.user_id)
 
 

@@ -4,6 +4,7 @@ import itertools
 from collections.abc import Iterator
 
 import pytest
+from fastapi import Depends
 from fastapi.testclient import TestClient
 from sqlalchemy.orm import Session
 
@@ -16,7 +17,7 @@ _counter = itertools.count(1)
 
 @pytest.fixture
 def app(connection):
-    from app.db import get_session
+    from app.db import get_read_session, get_session
     from app.main import create_app
 
     application = create_app()
@@ -33,7 +34,11 @@ def app(connection):
         finally:
             session.close()
 
+    def read_session_in_test_transaction(session: Session = Depends(get_session)) -> Session:  # noqa: B008
+        return session  # the same session: two on one connection would interleave their savepoints
+
     application.dependency_overrides[get_session] = session_in_test_transaction
+    application.dependency_overrides[get_read_session] = read_session_in_test_transaction
     return application
 
 
