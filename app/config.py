@@ -37,7 +37,8 @@ class Settings(BaseSettings):
     job_heartbeat_seconds: float = 5.0
     job_stale_seconds: float = 60.0
     job_max_attempts: int = 3
-    huey_url: str = ""  # empty: SQLite queue next to the database, or the same PostgreSQL database
+    huey_url: str = ""
+    retrain_in_background: bool = True  # learned methods retrain on a thread after views change  # empty: SQLite queue next to the database, or the same PostgreSQL database
 
     # Limits on input.
     max_csv_bytes: int = 20 * 1024 * 1024

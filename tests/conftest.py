@@ -21,6 +21,7 @@ os.environ["DATABASE_URL"] = TEST_DATABASE_URL
 os.environ["EYEWITNESS_DATA_DIR"] = str(_TMP / "var")
 os.environ["EYEWITNESS_ENVIRONMENT"] = "test"
 os.environ["EYEWITNESS_EMBEDDED_WORKER"] = "false"
+os.environ["EYEWITNESS_RETRAIN_IN_BACKGROUND"] = "false"
 os.environ.setdefault("MUJOCO_GL", "disable")
 
 

@@ -1,0 +1,143 @@
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field, field_validator, model_validator
+
+from app import vocabulary as vocab
+from app.common.attributes import Condition, Confidences, Description, check_confidences
+from app.persons.schemas import PersonOut
+from app.search.methods import METHODS
+
+MethodName = Literal[tuple(METHODS)]  # type: ignore[valid-type]
+MAX_WITNESSES = 20
+
+
+def check_trusted(value: list[str] | None) -> list[str] | None:
+    if value is not None:
+        unknown = [v for v in value if v not in vocab.ATTRIBUTE_KEYS]
+        if unknown:
+            raise ValueError(f"unknown attribute(s) {', '.join(unknown)}; allowed: {', '.join(vocab.ATTRIBUTE_KEYS)}")
+    return value
+
+
+class SearchIn(BaseModel):
+    """One description, or several witnesses' descriptions of one suspect (fused into one ranking)."""
+
+    description: Description | None = None
+    descriptions: list[Description] | None = Field(default=None, min_length=1, max_length=MAX_WITNESSES)
+    method: MethodName = "query"  # type: ignore[valid-type]
+    limit: int = Field(default=30, ge=1, le=100)
+    trusted: list[str] | None = Field(default=None, description="attributes the score uses (thesis's "
+                                                                "trusted attributes); default all")
+    threshold: float | None = Field(default=None, ge=0.0, le=1.0)
+    confidences: Confidences | list[Confidences] | None = Field(
+        default=None, description="sure / unsure per answer; one map, or one per description")
+    condition: Condition | None = Field(default=None, description="viewed or forensic, if known")
+    case_id: int | None = None
+
+    @field_validator("trusted")
+    @classmethod
+    def _trusted(cls, value: list[str] | None) -> list[str] | None:
+        return check_trusted(value)
+
+    @field_validator("confidences", mode="before")
+    @classmethod
+    def _confidences(cls, value: Any) -> Any:
+        if isinstance(value, list):
+            return [check_confidences(v) for v in value]
+        return check_confidences(value) if value is not None else None
+
+    @model_validator(mode="after")
+    def _one_of(self) -> "SearchIn":
+        if (self.description is None) == (self.descriptions is None):
+            raise ValueError("send either description (one witness) or descriptions (several), not both/neither")
+        if isinstance(self.confidences, list) and len(self.confidences) != len(self.all_descriptions()):
+            raise ValueError("confidences: give one map per description")
+        return self
+
+    def all_descriptions(self) -> list[Description]:
+        return [self.description] if self.description is not None else list(self.descriptions or [])
+
+    def all_confidences(self) -> list[dict[str, str]]:
+        n = len(self.all_descriptions())
+        if isinstance(self.confidences, list):
+            return self.confidences
+        return [self.confidences or {}] * n
+
+
+class CaseSearchIn(BaseModel):
+    method: MethodName = "witness_model"  # type: ignore[valid-type]
+    limit: int = Field(default=30, ge=1, le=100)
+    statement_ids: list[int] | None = Field(default=None, description="default: every current statement")
+    trusted: list[str] | None = None
+    threshold: float | None = Field(default=None, ge=0.0, le=1.0)
+    use_confidences: bool = True
+    overrides: dict[str, Any] | None = Field(default=None, description="answers changed for this search "
+                                                                      "only (the refinement loop)")
+
+    @field_validator("trusted")
+    @classmethod
+    def _trusted(cls, value: list[str] | None) -> list[str] | None:
+        return check_trusted(value)
+
+    @field_validator("overrides")
+    @classmethod
+    def _overrides(cls, value: dict[str, Any] | None) -> dict[str, Any] | None:
+        return None if value is None else Description.model_validate(value).known() | {
+            k: None for k, v in value.items() if v is None}
+
+
+class SearchResult(BaseModel):
+    rank: int
+    score: float
+    person: PersonOut
+    explanation: dict[str, Any]
+
+
+class SearchOut(BaseModel):
+    method: str
+    disclaimer: str
+    search_id: int
+    results: list[SearchResult]
+    stats: dict[str, Any] = {}
+    model_version: str = ""
+    witnesses: int = 1
+
+
+class MethodOut(BaseModel):
+    name: str
+    description: str
+    learned: bool = False
+
+
+class SearchRunOut(BaseModel):
+    id: int
+    method: str
+    case_id: int | None
+    statement_ids: list[int]
+    request: dict[str, Any]
+    results: list[dict[str, Any]]
+    created_by: str
+    created_at: datetime
+
+
+class LineupIn(BaseModel):
+    suspect_person_id: int
+    description: Description | None = None
+    descriptions: list[Description] | None = Field(default=None, min_length=1, max_length=MAX_WITNESSES)
+    n: int = Field(default=5, ge=1, le=20)
+    method: MethodName = "witness_model"  # type: ignore[valid-type]
+
+    @model_validator(mode="after")
+    def _one_of(self) -> "LineupIn":
+        if (self.description is None) == (self.descriptions is None):
+            raise ValueError("send either description or descriptions")
+        return self
+
+
+class LineupOut(BaseModel):
+    suspect: PersonOut
+    fillers: list[PersonOut]
+    rule: str

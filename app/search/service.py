@@ -1,0 +1,187 @@
+"""Searches against the stored records: the in-memory gallery, the learned models, and the audit of each search.
+
+The gallery (every active record, as numpy columns) and each learned method's model are built from the
+database and kept per process, keyed by the change stamps of persons and views (app.common.versions).
+A search compares the stamps (two primary-key reads); when they moved it rebuilds before answering, so a
+search right after an import already uses it. Retraining after a views change is also started in the
+background; a model is swapped in only once completely trained, and concurrent searches wait for the one
+training in progress instead of starting their own.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from app import vocabulary as vocab
+from app.common import versions
+from app.persons.models import Person
+from app.search.gallery import FACIAL_KEYS, GENDER_CODES, Gallery, TrainingViews, encode_description
+from app.search.methods import METHODS, Method, Ranking, create_method
+from app.views.models import TrainingView
+
+log = logging.getLogger("app.search")
+
+DISCLAIMER = ("Possible matches ranked by how well each record fits the witness's description. They are leads "
+              "for an investigator to check, not identifications.")
+_GALLERY_COLUMNS = (Person.id, Person.gender, Person.age, Person.height_cm) + tuple(
+    getattr(Person, key) for key in FACIAL_KEYS)
+_VIEW_COLUMNS = (TrainingView.person_id, TrainingView.condition, TrainingView.confidences) + tuple(
+    getattr(TrainingView, key) for key in vocab.ATTRIBUTE_KEYS)
+
+
+def load_gallery(session: Session, batch: int = 50_000) -> Gallery:
+    """Every active record as columns, read in id order in batches (1,000,000 rows stay ~22 MB)."""
+    parts: list[list[tuple]] = []
+    last = 0
+    while True:
+        rows = session.execute(select(*_GALLERY_COLUMNS).where(Person.deleted_at.is_(None), Person.id > last)
+                               .order_by(Person.id).limit(batch)).all()
+        if not rows:
+            break
+        parts.append(rows)
+        last = rows[-1][0]
+    rows = [r for part in parts for r in part]
+    n = len(rows)
+    ids = np.fromiter((r[0] for r in rows), dtype=np.int64, count=n)
+    gender = np.fromiter((GENDER_CODES.get(r[1], -1) if r[1] else -1 for r in rows), dtype=np.int8, count=n)
+    age = np.fromiter((-1 if r[2] is None else r[2] for r in rows), dtype=np.int16, count=n)
+    height = np.fromiter((np.nan if r[3] is None else r[3] for r in rows), dtype=np.float32, count=n)
+    codes = np.zeros((n, len(FACIAL_KEYS)), dtype=np.int8, order="F")
+    for j in range(len(FACIAL_KEYS)):
+        codes[:, j] = np.fromiter((r[4 + j] or 0 for r in rows), dtype=np.int8, count=n)
+    return Gallery.from_arrays(ids=ids, gender=gender, age=age, height=height, codes=codes)
+
+
+def load_views(session: Session, gallery: Gallery) -> TrainingViews:
+    """The live training views of live persons, encoded against ``gallery``'s rows."""
+    rows = session.execute(select(*_VIEW_COLUMNS).join(Person, Person.id == TrainingView.person_id)
+                           .where(TrainingView.deleted_at.is_(None), Person.deleted_at.is_(None))
+                           .order_by(TrainingView.id)).all()
+    if not rows:
+        return TrainingViews.empty()
+    person_rows = gallery.index_of(np.array([r[0] for r in rows], dtype=np.int64))
+    keep = person_rows >= 0
+    descriptions = [dict(zip(vocab.ATTRIBUTE_KEYS, r[3:], strict=True)) for r, k in zip(rows, keep, strict=True) if k]
+    conditions = [r[1] for r, k in zip(rows, keep, strict=True) if k]
+    confidences = [{key: value for key, value in (r[2] or {}).items() if key in vocab.ATTRIBUTE_KEYS}
+                   for r, k in zip(rows, keep, strict=True) if k]
+    return TrainingViews.from_descriptions(person_rows[keep], descriptions, conditions, confidences)
+
+
+@dataclass
+class Model:
+    method: Method
+    persons_stamp: tuple[int, str]
+    views_stamp: tuple[int, str]
+    n_views: int
+    train_seconds: float
+
+    @property
+    def version(self) -> str:
+        return f"p{self.persons_stamp[0]}-v{self.views_stamp[0]}"
+
+
+class SearchEngine:
+    """Per-process cache of the gallery and of each method's trained model."""
+
+    def __init__(self) -> None:
+        self._gallery: Gallery | None = None
+        self._gallery_stamp: tuple[int, str] | None = None
+        self._gallery_lock = threading.Lock()
+        self._models: dict[str, Model] = {}
+        self._model_locks = {name: threading.Lock() for name in METHODS}
+        self.trainings: list[Model] = []  # models trained in this process since the last drain (for the log)
+
+    def gallery(self, session: Session) -> tuple[Gallery, tuple[int, str]]:
+        stamp = versions.current(session, versions.PERSONS)
+        if self._gallery is not None and self._gallery_stamp == stamp:
+            return self._gallery, stamp
+        with self._gallery_lock:
+            if self._gallery is None or self._gallery_stamp != stamp:
+                started = time.perf_counter()
+                gallery = load_gallery(session)
+                self._gallery, self._gallery_stamp = gallery, stamp
+                log.info("gallery loaded: %d records in %.2f s", len(gallery), time.perf_counter() - started)
+        return self._gallery, stamp  # type: ignore[return-value]
+
+    def model(self, session: Session, name: str) -> Model:
+        if name not in METHODS:
+            raise ValueError(f"unknown method {name!r}; known methods: {', '.join(METHODS)}")
+        gallery, persons_stamp = self.gallery(session)
+        views_stamp = versions.current(session, versions.VIEWS)
+        current = self._models.get(name)
+        if current is not None and current.persons_stamp == persons_stamp and current.views_stamp == views_stamp:
+            return current
+        with self._model_locks[name]:  # one training at a time per method; the others wait for it
+            current = self._models.get(name)
+            if current is not None and current.persons_stamp == persons_stamp and current.views_stamp == views_stamp:
+                return current
+            started = time.perf_counter()
+            method = create_method(name)
+            views = load_views(session, gallery) if method.learned else TrainingViews.empty()
+            method.fit(gallery, views)
+            model = Model(method, persons_stamp, views_stamp, len(views), time.perf_counter() - started)
+            self._models[name] = model  # swapped in only now, complete
+            if method.learned:
+                self.trainings.append(model)
+                log.info("%s trained on %d views in %.2f s", name, len(views), model.train_seconds)
+            return model
+
+    def drain_trainings(self) -> list[Model]:
+        done, self.trainings = self.trainings, []
+        return done
+
+    def retrain_in_background(self, session_factory) -> threading.Thread:  # noqa: ANN001
+        """After a views change: train every learned method on a thread with its own read session."""
+
+        def work() -> None:
+            session = session_factory()
+            try:
+                for name, factory in METHODS.items():
+                    if getattr(factory, "learned", False):
+                        self.model(session, name)
+            except Exception:  # noqa: BLE001 - a search will retry the training and report any error
+                log.exception("background retraining failed")
+            finally:
+                session.close()
+
+        thread = threading.Thread(target=work, name="retrain", daemon=True)
+        thread.start()
+        return thread
+
+
+ENGINE = SearchEngine()
+
+
+@dataclass
+class SearchOutcome:
+    method: str
+    ranking: Ranking
+    gallery: Gallery
+    model: Model
+
+
+def run(session: Session, method: str, descriptions: Sequence[dict[str, Any]],
+        confidences: Sequence[dict[str, str]] | None, conditions: Sequence[str | None] | None, *, limit: int,
+        trusted: Sequence[str] | None, threshold: float | None) -> SearchOutcome:
+    model = ENGINE.model(session, method)
+    gallery, _ = ENGINE.gallery(session)
+    encoded = [encode_description(d, (confidences or [None] * len(descriptions))[i],
+                                  (conditions or [None] * len(descriptions))[i])
+               for i, d in enumerate(descriptions)]
+    ranking = model.method.rank(gallery, encoded, limit=limit, trusted=trusted, threshold=threshold)
+    return SearchOutcome(method, ranking, gallery, model)
+
+
+def methods() -> list[dict[str, Any]]:
+    return [{"name": name, "description": factory.description, "learned": bool(getattr(factory, "learned", False))}
+            for name, factory in METHODS.items()]
