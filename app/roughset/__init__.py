@@ -82,7 +82,8 @@ from app.roughset.rules import DONT_CARE, RuleInducer, RuleSet, induce_rules
 
 __all__ = [
     "DONT_CARE", "MAX_OBJECTS", "UNKNOWN", "Approximation", "ClassApproximation", "DiscernibilityMatrix",
-    "ReductResult", "RoughSetClassifier", "RoughSetInputError", "RoughSetPrediction", "RuleInducer", "RuleSet",
+    "ReductResult", "RoughSetClassifier", "RoughSetInputError", "RoughSetPrediction", "RuleInducer",
+    "RuleSet",
     "absorb", "analyze", "approximate", "class_approximations", "classification_accuracy",
     "classification_quality", "decision_reducts", "discernibility_clauses", "discernibility_function",
     "discernibility_matrix", "elementary_sets", "encode_rows", "induce_rules", "positive_region", "reducts",

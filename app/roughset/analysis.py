@@ -12,7 +12,8 @@ Output (contract keys first): ``elementary_sets``, ``reducts`` (minimal subsets 
 upper, accuracy}], ``rules`` [{conditions, decision, support, strength, certainty, coverage}]; and
 extras: ``attributes``, ``method`` / ``decision_method`` ("exact" | "greedy"), ``decision_core``,
 ``discernibility_function`` / ``decision_discernibility_function`` (absorbed CNF: list of clauses,
-each a list of attribute names whose disjunction it is), ``positive_region``,
+each a list of attribute names whose disjunction it is; null when the greedy search ran without
+listing the pairs, above ``EXACT_LIMIT`` attributes), ``positive_region``,
 ``quality_of_classification`` (|POS| / |U|), ``classification_accuracy`` (sum |lower| / sum |upper|),
 per class ``boundary`` and ``size``, ``rule_kind``, and ``*_truncated`` flags.
 
@@ -109,26 +110,31 @@ def _check_objects(objects: Any, attributes: Sequence[str] | None) -> tuple[list
                 raise RoughSetInputError(f"{where}: missing {key!r}", where)
         oid = obj["id"]
         if isinstance(oid, bool) or not isinstance(oid, (str, int)):
-            raise RoughSetInputError(f"{where}.id: an id is a string or an integer, got {oid!r}", f"{where}.id")
+            raise RoughSetInputError(f"{where}.id: an id is a string or an integer, got {oid!r}",
+                                     f"{where}.id")
         if oid in seen:
             raise RoughSetInputError(f"{where}.id: duplicate id {oid!r} (also objects[{seen[oid]}]); "
                                      "ids must be unique", f"{where}.id")
         seen[oid] = i
         ids.append(oid)
         if not isinstance(obj["attributes"], dict):
-            raise RoughSetInputError(f"{where}.attributes: give an object {{name: value}}", f"{where}.attributes")
+            raise RoughSetInputError(f"{where}.attributes: give an object {{name: value}}",
+                                     f"{where}.attributes")
         names = list(obj["attributes"])
         if first_names is None:
             first_names = names
         elif set(names) != set(first_names):
             missing = sorted(set(first_names) - set(names))
             extra = sorted(set(names) - set(first_names))
-            parts = ([f"lacks {', '.join(missing)}"] if missing else []) + ([f"adds {', '.join(extra)}"] if extra else [])
-            raise RoughSetInputError(f"{where}.attributes: every object needs the same attributes as objects[0]; "
-                                     f"this one {' and '.join(parts)} (use null for an unknown answer)",
+            parts = [f"lacks {', '.join(missing)}"] if missing else []
+            parts += [f"adds {', '.join(extra)}"] if extra else []
+            raise RoughSetInputError(f"{where}.attributes: every object needs the same attributes as "
+                                     f"objects[0]; this one {' and '.join(parts)} (use null for an "
+                                     "unknown answer)",
                                      f"{where}.attributes")
         if obj["decision"] is None:
-            raise RoughSetInputError(f"{where}.decision: every object needs a decision value", f"{where}.decision")
+            raise RoughSetInputError(f"{where}.decision: every object needs a decision value",
+                                     f"{where}.decision")
     names = list(first_names or [])
     if attributes is not None:
         if not isinstance(attributes, (list, tuple)) or not all(isinstance(a, str) for a in attributes):
@@ -143,8 +149,8 @@ def _check_objects(objects: Any, attributes: Sequence[str] | None) -> tuple[list
                                      "attributes")
         names = list(attributes)
     if len(names) > MAX_ATTRIBUTES:
-        raise RoughSetInputError(f"attributes: at most {MAX_ATTRIBUTES} attributes can be analysed, got {len(names)}",
-                                 "attributes")
+        raise RoughSetInputError(f"attributes: at most {MAX_ATTRIBUTES} attributes can be analysed, "
+                                 f"got {len(names)}", "attributes")
     return ids, names
 
 
@@ -165,6 +171,9 @@ def analyze(objects: list[dict], attributes: Sequence[str] | None = None) -> dic
 
     def name_list(attrs: Sequence[int]) -> list[str]:
         return [names[a] for a in attrs]
+
+    def cnf(clauses) -> list[list[str]] | None:
+        return None if clauses is None else [name_list(c) for c in clauses]
 
     ind = reducts(table, max_reducts=MAX_REDUCTS)
     rel = decision_reducts(table, y, max_reducts=MAX_REDUCTS)
@@ -198,8 +207,8 @@ def analyze(objects: list[dict], attributes: Sequence[str] | None = None) -> dic
         "method": ind.method,
         "decision_method": rel.method,
         "decision_core": name_list(rel.core),
-        "discernibility_function": [name_list(c) for c in ind.clauses],
-        "decision_discernibility_function": [name_list(c) for c in rel.clauses],
+        "discernibility_function": cnf(ind.clauses),
+        "decision_discernibility_function": cnf(rel.clauses),
         "positive_region": id_list(pos),
         "quality_of_classification": pos.size / len(ids),
         "classification_accuracy": classification_accuracy(table, y),

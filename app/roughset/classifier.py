@@ -55,6 +55,7 @@ VoteMode = Literal["count", "support", "certainty_coverage"]
 ReductKind = Literal["decision", "indiscernibility"]
 _NEVER = -3  # stands in for an unknown test answer: equal to no rule code, not even DONT_CARE
 _TIE_DECIMALS = 12
+_BATCH_CELLS = 4_000_000
 
 
 @dataclass(frozen=True)
@@ -65,7 +66,7 @@ class RoughSetPrediction:
     scores: np.ndarray  # (k,) in [0, 1], non-increasing; what they measure: ``score_basis``
     basis: np.ndarray  # (k,) per ranked class: "rules" | "partial" | "nearest" | "prior"
     score_basis: str  # evidence level the scores come from for this vector
-    votes: np.ndarray  # (libraries, k) vote weight per library and class, in ``RoughSetClassifier.classes_`` order
+    votes: np.ndarray  # (libraries, k) vote weight per library and class, in ``classes_`` order
     library_winners: tuple  # per library: its top class, or None if none of its rules fired
     majority: object | None  # the class most libraries name (None if no rule fired)
     majority_votes: int  # how many libraries name it
@@ -76,9 +77,9 @@ class RoughSetPrediction:
 
 
 def _shares(table: np.ndarray) -> np.ndarray:
-    """Each row divided by its sum (rows summing to zero stay zero)."""
-    total = table.sum(axis=1, keepdims=True)
-    return np.divide(table, total, out=np.zeros_like(table), where=total > 0)
+    """Each row (last axis) divided by its sum (rows summing to zero stay zero)."""
+    total = table.sum(axis=-1, keepdims=True)
+    return np.divide(table, total, out=np.zeros(table.shape), where=total > 0)
 
 
 def _py(value: object) -> object:
@@ -99,7 +100,8 @@ class _Compiled:
     incidence: np.ndarray  # (blocks, libraries) bool
     vote_weight: np.ndarray  # (u,)
     partial_weight: np.ndarray  # (u,) certainty x coverage
-    allow: list  # per attribute: (values + 1, bytes) packed bits of the rules a value satisfies; last row = unknown
+    allow: list  # per attribute: (values + 1, bytes) packed bits of the rules each value satisfies;
+    # the last row (unknown or unseen value) holds only the rules that do not test the attribute
     value_offset: np.ndarray  # (m + 1,) row offset of each attribute in ``partial``
     partial: np.ndarray | None  # (sum of values, libraries * classes); None when too large (fallback path)
 
@@ -116,7 +118,8 @@ class RoughSetClassifier:
             raise ValueError(f"reduct_kind must be 'decision' or 'indiscernibility', got {reduct_kind!r}")
         if vote not in ("count", "support", "certainty_coverage"):
             raise ValueError(f"vote must be 'count', 'support' or 'certainty_coverage', got {vote!r}")
-        for name, value in (("accuracy_threshold", accuracy_threshold), ("coverage_threshold", coverage_threshold)):
+        for name, value in (("accuracy_threshold", accuracy_threshold),
+                            ("coverage_threshold", coverage_threshold)):
             if not 0.0 <= value <= 1.0:
                 raise ValueError(f"{name} must lie in [0, 1], got {value}")
         if not 0.0 < certainty_threshold <= 1.0:
@@ -133,13 +136,15 @@ class RoughSetClassifier:
         self.minimal_rules = minimal_rules
         self.max_rule_attributes = max_rule_attributes
         self.vote = vote
-        # Cells of the precomputed partial-match table (8M float64 = 64 MB); above, rank() matches rule by rule.
+        # Cells of the precomputed partial-match table (8M float64 = 64 MB); above, rank() matches
+        # rule by rule.
         self.partial_table_limit = partial_table_limit
         self.report_: dict = {}
 
     # --- training --------------------------------------------------------------------------------
 
-    def fit(self, X: np.ndarray, y: np.ndarray | Sequence, attribute_names: Sequence[str]) -> "RoughSetClassifier":
+    def fit(self, X: np.ndarray, y: np.ndarray | Sequence,
+            attribute_names: Sequence[str]) -> "RoughSetClassifier":
         table = as_table(X)
         n, m = table.shape
         names = [str(a) for a in attribute_names]
@@ -196,6 +201,9 @@ class RoughSetClassifier:
 
         self._train = table
         self._train_codes = codes
+        by_class = np.argsort(codes, kind="stable")
+        self._train_sorted = table[by_class]
+        self._class_starts = np.searchsorted(codes[by_class], np.arange(n_classes))  # every class has a view
         used = sorted({a for r in self.reducts_ for a in r}) or list(range(m))
         self._used = np.array(used, dtype=np.int64)
         self._prior = np.bincount(codes, minlength=n_classes) / n
@@ -210,7 +218,8 @@ class RoughSetClassifier:
             "libraries": [
                 {"reduct": [names[a] for a in r], "accuracy": acc, "rules_generated": g, "rules_kept": k,
                  "rule_kind": kind}
-                for r, acc, g, k, kind in zip(self.reducts_, self.reduct_accuracy_, generated, kept_rules, rule_kinds)
+                for r, acc, g, k, kind in zip(self.reducts_, self.reduct_accuracy_, generated, kept_rules,
+                                              rule_kinds)
             ],
             "distinct_rules": len(self.rules_),
         }
@@ -267,125 +276,170 @@ class RoughSetClassifier:
 
     # --- prediction ------------------------------------------------------------------------------
 
-    def _vector(self, x: np.ndarray) -> np.ndarray:
+    def _vectors(self, X: np.ndarray) -> np.ndarray:
         if not hasattr(self, "_compiled"):
             raise RuntimeError("call fit() before rank()")
-        vector = np.asarray(x)
-        if vector.shape != (len(self.attribute_names_),):
-            raise ValueError(f"a test vector has {len(self.attribute_names_)} codes, got shape {vector.shape}")
-        vector = vector.astype(np.int64)
-        if vector.min(initial=0) < UNKNOWN:
+        m = len(self.attribute_names_)
+        table = np.asarray(X)
+        if table.ndim != 2 or table.shape[1] != m:
+            shape = table.shape[1:] if table.ndim == 2 else table.shape
+            raise ValueError(f"a test vector has {m} codes, got shape {shape}")
+        if table.size and not np.issubdtype(table.dtype, np.integer):
+            if not np.all(table == np.round(table)):
+                raise ValueError("test codes must be integers, or -1 for unknown")
+        table = table.astype(np.int64)
+        if table.min(initial=0) < UNKNOWN:
             raise ValueError("test codes must be non-negative, or -1 for unknown")
-        return vector
+        return table
 
-    def _fired(self, vector: np.ndarray) -> np.ndarray:
-        """Ids of the rules whose every condition the vector satisfies (unknown answers satisfy none)."""
+    def _lookup_rows(self, vectors: np.ndarray, a: int) -> tuple[np.ndarray, np.ndarray]:
+        """Per vector: row of attribute a's tables for its answer, and whether the answer is a rule value."""
+        n_values = self._compiled.value_offset[a + 1] - self._compiled.value_offset[a]
+        v = vectors[:, a]
+        valid = (v >= 0) & (v < n_values)
+        return np.where(valid, v, n_values), valid  # row n_values = don't-care only (unknown / unseen value)
+
+    def _fired(self, vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(vector index, rule id) of every rule whose conditions a vector all satisfies.
+
+        One AND of packed bitsets per attribute; an unknown answer satisfies no condition.
+        """
         c = self._compiled
         u = len(self.rules_)
-        if u == 0:
-            return np.zeros(0, dtype=np.int64)
+        if u == 0 or vectors.shape[1] == 0:
+            empty = np.zeros(0, dtype=np.int64)
+            return empty, empty
         bits = None
         for a, table in enumerate(c.allow):
-            v = int(vector[a])
-            row = table[v] if 0 <= v < table.shape[0] - 1 else table[-1]  # unknown / unseen value: don't-care only
-            bits = row if bits is None else bits & row
-        return np.flatnonzero(np.unpackbits(bits, count=u))
+            rows = table[self._lookup_rows(vectors, a)[0]]
+            bits = rows if bits is None else bits & rows
+        return np.nonzero(np.unpackbits(bits, axis=1, count=u))
 
-    def _partial_table(self, vector: np.ndarray, fired: np.ndarray) -> np.ndarray:
-        """(libraries, classes): partial-match weight of the rules that did not fire."""
+    def _spread(self, vec: np.ndarray, rule_ids: np.ndarray, weight: np.ndarray, batch: int) -> np.ndarray:
+        """(batch, libraries, classes) sums of ``weight`` over every library that holds each rule."""
         c = self._compiled
         n_lib, n_classes = len(self.library_blocks_), self.classes_.size
-        rules = self.rules_
-        if c.partial is not None:
-            known = [a for a in range(vector.size)
-                     if 0 <= vector[a] < c.value_offset[a + 1] - c.value_offset[a]]
-            rows = c.value_offset[known] + vector[known]
-            total = c.partial[rows].sum(axis=0).reshape(n_lib, n_classes)
-            if fired.size:  # a fired rule satisfied all its conditions: it earned its full partial weight
-                libs, cls, w = self._spread(fired, c.partial_weight[fired])
-                np.subtract.at(total, (libs, cls), w)
-            return np.maximum(total, 0.0)
-        # Fallback when the precomputed table would be too large: match every rule.
-        probe = np.where(vector == UNKNOWN, _NEVER, vector)
-        satisfied = (rules.conditions == probe).sum(axis=1)
-        weight = c.partial_weight * satisfied / np.maximum(rules.lengths, 1)
-        weight[fired] = 0.0
-        per_block = np.zeros((c.incidence.shape[0], n_classes))
-        np.add.at(per_block, (c.rule_block, rules.decision), weight)
-        return c.incidence.T.astype(np.float64) @ per_block
+        pair, lib = np.nonzero(c.incidence[c.rule_block[rule_ids]])
+        flat = (vec[pair] * n_lib + lib) * n_classes + self.rules_.decision[rule_ids[pair]]
+        sums = np.bincount(flat, weights=weight[pair], minlength=batch * n_lib * n_classes)
+        return sums.astype(np.float64).reshape(batch, n_lib, n_classes)  # float even when nothing fired
 
-    def _spread(self, rule_ids: np.ndarray, weight: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(library, class, weight) for every library that holds each rule."""
+    def _partial(self, vectors: np.ndarray, vec: np.ndarray, rule_ids: np.ndarray) -> np.ndarray:
+        """(batch, libraries, classes): partial-match weight of the rules that did not fire."""
         c = self._compiled
-        inside = c.incidence[c.rule_block[rule_ids]]  # (rules, libraries)
-        r, libs = np.nonzero(inside)
-        return libs, self.rules_.decision[rule_ids[r]], weight[r]
+        batch = vectors.shape[0]
+        n_lib, n_classes = len(self.library_blocks_), self.classes_.size
+        if c.partial is not None:
+            total = np.zeros((batch, n_lib * n_classes))
+            for a in range(vectors.shape[1]):
+                rows, valid = self._lookup_rows(vectors, a)
+                if valid.any():
+                    total[valid] += c.partial[c.value_offset[a] + rows[valid]]
+            total = total.reshape(batch, n_lib, n_classes)
+            # A fired rule satisfied all its conditions and so earned its full weight in the table.
+            total -= self._spread(vec, rule_ids, c.partial_weight[rule_ids], batch)
+            return np.maximum(total, 0.0)
+        # Fallback when the precomputed table would be too large: match every rule, vector by vector.
+        rules = self.rules_
+        out = np.zeros((batch, n_lib, n_classes))
+        incidence = c.incidence.T.astype(np.float64)
+        for b, vector in enumerate(vectors):
+            probe = np.where(vector == UNKNOWN, _NEVER, vector)
+            satisfied = (rules.conditions == probe).sum(axis=1)
+            weight = c.partial_weight * satisfied / np.maximum(rules.lengths, 1)
+            weight[rule_ids[vec == b]] = 0.0
+            per_block = np.zeros((c.incidence.shape[0], n_classes))
+            np.add.at(per_block, (c.rule_block, rules.decision), weight)
+            out[b] = incidence @ per_block
+        return out
+
+    def _similarity(self, vectors: np.ndarray) -> np.ndarray:
+        """(batch, classes): best share of the known answers that one training view of the class repeats."""
+        used = self._used
+        asked = vectors[:, used] != UNKNOWN  # (batch, used)
+        train = self._train_sorted[:, used]
+        agree = ((train[None, :, :] == vectors[:, None, used]) & asked[:, None, :]).sum(axis=2)
+        per_view = agree / np.maximum(asked.sum(axis=1), 1)[:, None]
+        return np.maximum.reduceat(per_view, self._class_starts, axis=1)
+
+    def _rank_block(self, vectors: np.ndarray) -> list[RoughSetPrediction]:
+        c = self._compiled
+        batch = vectors.shape[0]
+        n_lib, n_classes = len(self.library_blocks_), self.classes_.size
+        vec, rule_ids = self._fired(vectors)
+        votes = self._spread(vec, rule_ids, c.vote_weight[rule_ids], batch)
+        partial = self._partial(vectors, vec, rule_ids)
+        shares = _shares(votes)
+        if n_lib:
+            by_rules, by_partial = shares.mean(axis=1), _shares(partial).mean(axis=1)
+        else:
+            by_rules = by_partial = np.zeros((batch, n_classes))
+        similarity = self._similarity(vectors)
+        prior = np.broadcast_to(self._prior, (batch, n_classes))
+
+        # Rounded keys: sums taken in different orders must not break ties that class order should.
+        keys = [np.round(v, _TIE_DECIMALS) for v in (by_rules, by_partial, similarity, prior)]
+        index = np.broadcast_to(np.arange(n_classes), (batch, n_classes))
+        order = np.lexsort((index, *(-k for k in reversed(keys))), axis=-1)
+        position = np.empty_like(order)
+        np.put_along_axis(position, order, index, axis=1)
+        levels = (("rules", by_rules), ("partial", by_partial), ("nearest", similarity), ("prior", prior))
+        basis = np.select([by_rules > 0, by_partial > 0, similarity > 0], ["rules", "partial", "nearest"],
+                          "prior")
+
+        spoke = votes.sum(axis=2) > 0  # (batch, libraries)
+        # Each library's top class; ties go to the class ranked higher overall.
+        top = shares >= shares.max(axis=2, initial=0, keepdims=True) - 1e-12
+        winner = np.argmin(np.where(top, position[:, None, :], n_classes), axis=2)  # (batch, libraries)
+
+        out = []
+        for b in range(batch):
+            score_basis, score = next(((name, v[b]) for name, v in levels if v[b].max(initial=0) > 0),
+                                      ("prior", prior[b]))
+            named = winner[b][spoke[b]]
+            library_winners = tuple(_py(self.classes_[w]) if s else None for w, s in zip(winner[b], spoke[b]))
+            majority, majority_votes = None, 0
+            if named.size:
+                counts = np.bincount(named, minlength=n_classes)
+                best = np.flatnonzero(counts == counts.max())
+                code = int(best[np.argmin(position[b][best])])
+                majority, majority_votes = _py(self.classes_[code]), int(counts[code])
+            fired_b = rule_ids[vec == b]
+            holding = c.incidence[c.rule_block[fired_b]]
+            out.append(RoughSetPrediction(
+                classes=self.classes_[order[b]], scores=np.clip(score[order[b]], 0.0, 1.0),
+                basis=basis[b][order[b]], score_basis=score_basis, votes=votes[b],
+                library_winners=library_winners, majority=majority, majority_votes=majority_votes,
+                fired=tuple(fired_b[holding[:, lib]] for lib in range(n_lib)),
+            ))
+        return out
 
     def rank(self, x: np.ndarray) -> RoughSetPrediction:
         """Every class ranked for one test vector (codes, -1 = unknown); see the module docstring."""
-        vector = self._vector(x)
-        c = self._compiled
-        n_lib, n_classes = len(self.library_blocks_), self.classes_.size
-
-        fired = self._fired(vector)
-        votes = np.zeros((n_lib, n_classes))
-        if fired.size:
-            libs, cls, w = self._spread(fired, c.vote_weight[fired])
-            np.add.at(votes, (libs, cls), w)
-        partial = self._partial_table(vector, fired)
-        by_rules, by_partial = np.zeros(n_classes), np.zeros(n_classes)
-        if n_lib:
-            by_rules = _shares(votes).mean(axis=0)
-            by_partial = _shares(partial).mean(axis=0)
-
-        used = self._used
-        asked = vector[used] != UNKNOWN
-        similarity = np.zeros(n_classes)
-        if asked.any():
-            agree = (self._train[:, used] == vector[used]) & asked
-            np.maximum.at(similarity, self._train_codes, agree.sum(axis=1) / asked.sum())
-
-        # Rounded keys: sums taken in different orders must not break ties that class order should.
-        keys = [np.round(v, _TIE_DECIMALS) for v in (by_rules, by_partial, similarity, self._prior)]
-        order = np.lexsort((np.arange(n_classes), *(-k for k in reversed(keys))))
-        levels = (("rules", by_rules), ("partial", by_partial), ("nearest", similarity), ("prior", self._prior))
-        score_basis, score = next(((name, s) for name, s in levels if s.max(initial=0) > 0), levels[-1])
-        basis = np.select([by_rules > 0, by_partial > 0, similarity > 0], ["rules", "partial", "nearest"], "prior")
-
-        position = np.empty(n_classes, dtype=np.int64)
-        position[order] = np.arange(n_classes)
-        shares = _shares(votes)
-        spoke = votes.sum(axis=1) > 0
-        # Each library's top class; ties go to the class ranked higher overall.
-        top = shares >= shares.max(axis=1, initial=0, keepdims=True) - 1e-12
-        winner_codes = np.argmin(np.where(top, position[None, :], n_classes), axis=1)[spoke]
-        winners = iter(winner_codes.tolist())
-        library_winners = tuple(_py(self.classes_[next(winners)]) if s else None for s in spoke.tolist())
-        majority, majority_votes = None, 0
-        if winner_codes.size:
-            counts = np.bincount(winner_codes, minlength=n_classes)
-            best = np.flatnonzero(counts == counts.max())
-            code = int(best[np.argmin(position[best])])
-            majority, majority_votes = _py(self.classes_[code]), int(counts[code])
-
-        holding = c.incidence[c.rule_block[fired]] if fired.size else np.zeros((0, n_lib), dtype=bool)
-        fired_ids = tuple(fired[holding[:, lib]] for lib in range(n_lib))
-        return RoughSetPrediction(
-            classes=self.classes_[order], scores=np.clip(score[order], 0.0, 1.0), basis=basis[order],
-            score_basis=score_basis, votes=votes, library_winners=library_winners, majority=majority,
-            majority_votes=majority_votes, fired=fired_ids,
-        )
+        vector = np.asarray(x)
+        if vector.ndim != 1:
+            raise ValueError(f"rank takes one test vector of {len(self.attribute_names_)} codes, got shape "
+                             f"{vector.shape}; use rank_many for several")
+        return self._rank_block(self._vectors(vector[None, :]))[0]
 
     def rank_many(self, X: np.ndarray) -> list[RoughSetPrediction]:
+        """rank() for each row of X, computed in vectorised blocks of vectors."""
         table = np.asarray(X)
         if table.ndim != 2:
             raise ValueError(f"rank_many takes a 2-D array of test vectors, got shape {table.shape}")
-        return [self.rank(row) for row in table]
+        vectors = self._vectors(table)
+        cells = max(1, len(self.library_blocks_) * self.classes_.size + self._train.shape[0] * self._used.size
+                    + len(self.rules_))
+        step = max(1, min(256, _BATCH_CELLS // cells))  # bounds the (batch, libraries, classes) arrays
+        out: list[RoughSetPrediction] = []
+        for start in range(0, vectors.shape[0], step):
+            out.extend(self._rank_block(vectors[start:start + step]))
+        return out
 
     # --- explanations ----------------------------------------------------------------------------
 
     def rule_dicts(self, rule_ids: Sequence[int] | np.ndarray) -> list[dict]:
-        """Rules by id as dicts {conditions: {name: code}, decision, support, strength, certainty, coverage}."""
+        """Rules by id as dicts: conditions {name: code}, decision, support, strength, certainty, coverage."""
         ids = np.asarray(rule_ids, dtype=np.int64)
         return self.rules_.subset(ids).as_dicts(self.attribute_names_)
 

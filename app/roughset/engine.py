@@ -33,6 +33,9 @@ EXACT_LIMIT = 20
 MAX_ATTRIBUTES = 64
 MAX_CODE = 2**31 - 1
 GREEDY_STARTS = 8
+# Above _ZETA_BITS attributes, f(A) is absorbed (and listed) only up to this many distinct clauses.
+MAX_FUNCTION_CLAUSES = 20_000
+_ZETA_BITS = 22
 _BLOCK_PAIRS = 1 << 21  # pair cells computed per block in the discernibility loops (memory bound)
 
 Method = Literal["exact", "greedy"]
@@ -46,7 +49,8 @@ def as_table(X: np.ndarray | Sequence[Sequence[int]]) -> np.ndarray:
     """Validate an information system and return it as an int64 array (n, m)."""
     table = np.asarray(X)
     if table.ndim != 2:
-        raise ValueError(f"an information system is a 2-D array (objects x attributes), got shape {table.shape}")
+        raise ValueError("an information system is a 2-D array (objects x attributes), "
+                         f"got shape {table.shape}")
     if table.size and not np.issubdtype(table.dtype, np.integer):
         if not np.all(np.isfinite(table)) or not np.all(table == np.round(table)):
             raise ValueError("attribute values must be integer codes (use -1 for unknown)")
@@ -76,6 +80,9 @@ def to_mask(attributes: Sequence[int]) -> int:
 
 
 def from_mask(mask: int) -> tuple[int, ...]:
+    mask = int(mask)
+    if mask < 0:
+        raise ValueError(f"an attribute mask is non-negative, got {mask}")
     out = []
     a = 0
     while mask:
@@ -267,7 +274,8 @@ def classification_quality(X: np.ndarray, y: np.ndarray | Sequence,
 def _pair_masks(left: np.ndarray, right: np.ndarray, cols: np.ndarray, unknown_discerns: bool) -> np.ndarray:
     """Attribute bitmask of every (left row, right row) pair: the attributes on which they differ."""
     top = int(cols.max()) if cols.size else 0
-    dtype = np.uint16 if top < 16 else np.uint32 if top < 32 else np.uint64  # narrow words: less memory traffic
+    # Narrow words: less memory traffic.
+    dtype = np.uint16 if top < 16 else np.uint32 if top < 32 else np.uint64
     masks = np.zeros((left.shape[0], right.shape[0]), dtype=dtype)
     for a in cols:
         lv = left[:, a][:, None]
@@ -338,7 +346,8 @@ def discernibility_clauses(X: np.ndarray, y: np.ndarray | Sequence | None = None
     all_masks = np.concatenate(found_masks) if found_masks else np.zeros(0, dtype=np.uint64)
     all_weights = np.concatenate(found_weights) if found_weights else np.zeros(0, dtype=np.int64)
     if cols.size and int(cols.max()) < 22:  # few attributes: a histogram over every mask beats sorting pairs
-        hist = np.bincount(all_masks.astype(np.int64), weights=all_weights, minlength=1 << (int(cols.max()) + 1))
+        hist = np.bincount(all_masks.astype(np.int64), weights=all_weights,
+                           minlength=1 << (int(cols.max()) + 1))
         distinct = np.flatnonzero(hist)
         return distinct.astype(np.uint64), hist[distinct].astype(np.int64)
     distinct, inverse = np.unique(all_masks, return_inverse=True)
@@ -353,14 +362,36 @@ def absorb(masks: np.ndarray | Sequence[int]) -> np.ndarray:
     """
     clauses = np.unique(np.asarray(masks, dtype=np.uint64))
     clauses = clauses[clauses != 0]
-    clauses = clauses[np.lexsort((clauses, _popcount(clauses)))]
-    kept: list[np.uint64] = []
-    while clauses.size:
-        c = clauses[0]
-        kept.append(c)
-        clauses = clauses[1:]
-        clauses = clauses[(clauses & c) != c]
-    return np.array(kept, dtype=np.uint64)
+    if clauses.size == 0:
+        return clauses
+    top = int(clauses.max()).bit_length()
+    if top <= _ZETA_BITS:
+        kept = _absorb_zeta(clauses.astype(np.int64), top).astype(np.uint64)
+    else:
+        clauses = clauses[np.lexsort((clauses, _popcount(clauses)))]
+        out: list[np.uint64] = []
+        while clauses.size:
+            c = clauses[0]
+            out.append(c)
+            clauses = clauses[1:]
+            clauses = clauses[(clauses & c) != c]
+        kept = np.array(out, dtype=np.uint64)
+    return kept[np.lexsort((kept, _popcount(kept)))]
+
+
+def _absorb_zeta(clauses: np.ndarray, n_bits: int) -> np.ndarray:
+    """Minimal clauses via an OR-over-subsets transform of the clause set: O(n_bits 2^n_bits)."""
+    contains = np.zeros(1 << n_bits, dtype=bool)
+    contains[clauses] = True  # becomes: some clause lies inside this set
+    for b in range(n_bits):
+        view = contains.reshape(-1, 2, 1 << b)
+        view[:, 1, :] |= view[:, 0, :]
+    minimal = np.ones(clauses.size, dtype=bool)
+    for b in range(n_bits):
+        bit = np.int64(1 << b)
+        has = (clauses & bit) != 0
+        minimal &= ~(has & contains[clauses ^ bit])
+    return clauses[minimal]
 
 
 def discernibility_function(X: np.ndarray, y: np.ndarray | Sequence | None = None,
@@ -380,16 +411,16 @@ class ReductResult:
     reducts: tuple[tuple[int, ...], ...]  # minimal subsets, by size then attribute order (as tuples)
     core: tuple[int, ...]  # attributes in every reduct
     method: Method  # "exact" (all reducts) or "greedy" (some reducts, each minimal)
-    clauses: tuple[tuple[int, ...], ...]  # the absorbed discernibility function
+    clauses: tuple[tuple[int, ...], ...] | None  # the absorbed discernibility function; None: too large
     hitting_fraction: float = 1.0
     truncated: bool = False  # more reducts exist than ``max_reducts`` allowed
 
 
 def _compress(masks: np.ndarray, cols: np.ndarray) -> np.ndarray:
     """Re-index clause bits from table columns to positions 0..len(cols)-1."""
-    out = np.zeros(masks.shape, dtype=np.int64)
+    out = np.zeros(masks.shape, dtype=np.uint64)
     for p, a in enumerate(cols):
-        out |= (((masks >> np.uint64(a)) & np.uint64(1)).astype(np.int64)) << p
+        out |= ((masks >> np.uint64(a)) & np.uint64(1)) << np.uint64(p)
     return out
 
 
@@ -404,7 +435,7 @@ def _required_weight(total: int, fraction: float) -> int:
 def _exact_hitting_sets(compact: np.ndarray, weights: np.ndarray, n_bits: int, fraction: float) -> np.ndarray:
     """All minimal subsets (as position masks) hitting clauses of at least ``fraction`` of the weight."""
     size = 1 << n_bits
-    hist = np.bincount(compact, weights=weights, minlength=size).astype(np.int64)
+    hist = np.bincount(compact.astype(np.int64), weights=weights, minlength=size).astype(np.int64)
     # Subset-sum (zeta) transform: zeta[T] = weight of the clauses inside T.
     zeta = hist
     for b in range(n_bits):
@@ -423,46 +454,71 @@ def _exact_hitting_sets(compact: np.ndarray, weights: np.ndarray, n_bits: int, f
 
 
 def _greedy_hitting_sets(compact: np.ndarray, weights: np.ndarray, n_bits: int, fraction: float) -> list[int]:
-    """Johnson's heuristic from several starts; each result pruned to a minimal hitting set."""
+    """Johnson's heuristic (take the attribute hitting most uncovered weight), from several starts;
+    each result pruned backwards to a minimal hitting set. Clauses already hit are dropped as it goes."""
     total = int(weights.sum())
     need = _required_weight(total, fraction)
-    bits = ((compact[:, None] >> np.arange(n_bits)[None, :]) & 1).astype(bool)  # (clauses, attributes)
     w = weights.astype(np.float64)
+    attribute_bits = [((compact >> b) & 1).astype(bool) for b in range(n_bits)]
 
     def covered(chosen: list[int]) -> int:
         if not chosen:
             return 0
-        return int(weights[bits[:, chosen].any(axis=1)].sum())
+        mask = to_mask(chosen)
+        return int(weights[(compact & mask) != 0].sum())
 
-    by_weight = np.argsort(-(w @ bits), kind="stable")
-    starts: list[int | None] = [None] + [int(a) for a in by_weight[:GREEDY_STARTS]]
+    by_weight = np.argsort([-w[bits].sum() for bits in attribute_bits], kind="stable")
+    extra = GREEDY_STARTS if compact.size * n_bits <= 20_000_000 else 0  # big tables: one run
+    starts: list[int | None] = [None] + [int(a) for a in by_weight[:extra]]
     found: set[int] = set()
     for start in starts:
         chosen = [] if start is None else [start]
-        hit = bits[:, chosen].any(axis=1) if chosen else np.zeros(len(compact), dtype=bool)
-        while int(weights[hit].sum()) < need:
-            gain = w[~hit] @ bits[~hit]
+        rest = compact if not chosen else compact[(compact & (1 << start)) == 0]
+        rest_w = w if not chosen else w[(compact & (1 << start)) == 0]
+        got = total - int(rest_w.sum())
+        while got < need and rest.size:
+            gain = np.array([rest_w[((rest >> b) & 1).astype(bool)].sum() for b in range(n_bits)])
             gain[chosen] = -1
             best = int(np.argmax(gain))  # ties: lowest attribute
             if gain[best] <= 0:
                 break
             chosen.append(best)
-            hit |= bits[:, best]
+            keep = (rest & (1 << best)) == 0
+            got += int(rest_w[~keep].sum())
+            rest, rest_w = rest[keep], rest_w[keep]
         for a in reversed(list(chosen)):  # prune: keep the result a minimal hitting set
-            rest = [b for b in chosen if b != a]
-            if covered(rest) >= need:
-                chosen = rest
+            smaller = [b for b in chosen if b != a]
+            if covered(smaller) >= need:
+                chosen = smaller
         found.add(to_mask(chosen))
     return list(found)
 
 
+def _function(masks: np.ndarray, n_bits_hint: int) -> np.ndarray | None:
+    """The absorbed clauses, or None when they are too many to absorb affordably."""
+    if masks.size and n_bits_hint > _ZETA_BITS and masks.size > MAX_FUNCTION_CLAUSES:
+        return None
+    return absorb(masks)
+
+
+def _finish(found: list[int], cols: np.ndarray, method: Method, clauses: tuple | None, core: tuple | None,
+            hitting_fraction: float, max_reducts: int | None) -> ReductResult:
+    found = sorted(set(found), key=lambda m: (bin(m).count("1"), from_mask(m)))
+    truncated = max_reducts is not None and len(found) > max_reducts
+    if truncated:
+        found = found[:max_reducts]
+    reducts = tuple(_expand(m, cols) for m in found)
+    if core is None:
+        core = tuple(sorted(set.intersection(*(set(r) for r in reducts)))) if reducts else ()
+    return ReductResult(reducts, core, method, clauses, hitting_fraction, truncated)
+
+
 def _reducts_from_clauses(masks: np.ndarray, weights: np.ndarray, cols: np.ndarray, *,
                           exact_limit: int, hitting_fraction: float, max_reducts: int | None) -> ReductResult:
-    if not 0.0 < hitting_fraction <= 1.0:
-        raise ValueError(f"hitting_fraction must lie in (0, 1], got {hitting_fraction}")
-    absorbed = absorb(masks)
-    clauses = tuple(from_mask(int(c)) for c in absorbed)
-    if hitting_fraction == 1.0:
+    top = int(cols.max()) + 1 if cols.size else 0
+    absorbed = _function(masks, top)
+    clauses = None if absorbed is None else tuple(from_mask(int(c)) for c in absorbed)
+    if hitting_fraction == 1.0 and absorbed is not None:
         # Lossless: a set hits every clause iff it hits every absorbed clause.
         masks, weights = absorbed, np.ones(absorbed.size, dtype=np.int64)
     compact = _compress(masks, cols)
@@ -471,16 +527,76 @@ def _reducts_from_clauses(masks: np.ndarray, weights: np.ndarray, cols: np.ndarr
         found = [int(m) for m in _exact_hitting_sets(compact, weights, len(cols), hitting_fraction)]
     else:
         found = _greedy_hitting_sets(compact, weights, len(cols), hitting_fraction)
-    found.sort(key=lambda m: (bin(m).count("1"), from_mask(m)))
-    truncated = max_reducts is not None and len(found) > max_reducts
-    if truncated:
-        found = found[:max_reducts]
-    reducts = tuple(_expand(m, cols) for m in found)
+    core = None
     if hitting_fraction == 1.0:
-        core = tuple(sorted(c[0] for c in clauses if len(c) == 1))  # singleton clauses = every reduct's share
-    else:
-        core = tuple(sorted(set.intersection(*(set(r) for r in reducts)))) if reducts else ()
-    return ReductResult(reducts, core, method, clauses, hitting_fraction, truncated)
+        # Exact whatever the search: a is in every reduct iff {a} alone is a clause.
+        singles = compact[(compact & (compact - 1)) == 0]
+        core = tuple(sorted(int(cols[int(c).bit_length() - 1]) for c in np.unique(singles)))
+    return _finish(found, cols, method, clauses, core, hitting_fraction, max_reducts)
+
+
+def _criterion(table: np.ndarray, codes: np.ndarray | None, labels: np.ndarray) -> int:
+    """What a reduct must keep: the number of elementary sets (IND) or |POS| (decision)."""
+    if labels.size == 0:
+        return 0
+    if codes is None:
+        return int(labels.max()) + 1
+    pure, _ = _purity(labels, codes)
+    return int(pure[labels].sum())
+
+
+def _refine(labels: np.ndarray, column: np.ndarray) -> np.ndarray:
+    return np.unique(labels * (int(column.max()) + 2) + column + 1, return_inverse=True)[1].reshape(-1)
+
+
+def _partition_greedy(table: np.ndarray, codes: np.ndarray | None, cols: np.ndarray,
+                      max_reducts: int | None) -> ReductResult:
+    """QuickReduct on partitions, no object pairs needed: add the attribute that most increases the
+    number of elementary sets (or |POS|) until it matches A's, then drop attributes while it still does.
+    Several starts give several reducts; the core is exact (attributes whose removal changes A's)."""
+    n = table.shape[0]
+    target = _criterion(table, codes, encode_rows(table, cols))
+    base = np.zeros(n, dtype=np.int64)
+
+    def run(start: int | None) -> int:
+        chosen = [] if start is None else [start]
+        labels = base if start is None else _refine(base, table[:, start])
+        while _criterion(table, codes, labels) < target:
+            best, best_value, best_labels = -1, -1, None
+            for p, a in enumerate(cols):
+                if a in chosen:
+                    continue
+                refined = _refine(labels, table[:, a])
+                value = _criterion(table, codes, refined)
+                if value > best_value:
+                    best, best_value, best_labels = int(a), value, refined
+            chosen.append(best)
+            labels = best_labels
+        for a in reversed(list(chosen)):
+            smaller = [b for b in chosen if b != a]
+            if _criterion(table, codes, encode_rows(table, smaller)) >= target:
+                chosen = smaller
+        return to_mask([int(np.flatnonzero(cols == a)[0]) for a in chosen])
+
+    singles = [_criterion(table, codes, _refine(base, table[:, a])) for a in cols]
+    best_first = np.argsort(singles, kind="stable")[::-1][:GREEDY_STARTS]
+    starts: list[int | None] = [None] + [int(cols[p]) for p in best_first]
+    found = [run(s) for s in starts]
+    core = tuple(int(a) for a in cols
+                 if _criterion(table, codes, encode_rows(table, [b for b in cols if b != a])) < target)
+    return _finish(found, cols, "greedy", None, core, 1.0, max_reducts)
+
+
+def _search(table: np.ndarray, y, cols: np.ndarray, *, exact_limit: int, unknown_discerns: bool,
+            hitting_fraction: float, max_reducts: int | None) -> ReductResult:
+    if not 0.0 < hitting_fraction <= 1.0:
+        raise ValueError(f"hitting_fraction must lie in (0, 1], got {hitting_fraction}")
+    codes = None if y is None else _decision_codes(y, table.shape[0])[1]
+    if len(cols) > exact_limit and unknown_discerns and hitting_fraction == 1.0:
+        return _partition_greedy(table, codes, cols, max_reducts)
+    masks, weights = discernibility_clauses(table, codes, cols, unknown_discerns=unknown_discerns)
+    return _reducts_from_clauses(masks, weights, cols, exact_limit=exact_limit,
+                                 hitting_fraction=hitting_fraction, max_reducts=max_reducts)
 
 
 def reducts(X: np.ndarray, attributes: Sequence[int] | None = None, *, exact_limit: int = EXACT_LIMIT,
@@ -488,14 +604,14 @@ def reducts(X: np.ndarray, attributes: Sequence[int] | None = None, *, exact_lim
             max_reducts: int | None = None) -> ReductResult:
     """Minimal attribute subsets that keep the partition U/IND(A) (Table 3.3.17, eqs. 3.13-3.18).
 
+    Exact (every reduct) up to ``exact_limit`` attributes, greedy beyond (``method`` says which).
     ``hitting_fraction`` < 1 gives approximate reducts (minimal subsets that still discern that share
     of the discernible object pairs), which may then be filtered by classification accuracy.
     """
     table = as_table(X)
-    cols = columns(table.shape[1], attributes)
-    masks, weights = discernibility_clauses(table, None, cols, unknown_discerns=unknown_discerns)
-    return _reducts_from_clauses(masks, weights, cols, exact_limit=exact_limit,
-                                 hitting_fraction=hitting_fraction, max_reducts=max_reducts)
+    return _search(table, None, columns(table.shape[1], attributes), exact_limit=exact_limit,
+                   unknown_discerns=unknown_discerns, hitting_fraction=hitting_fraction,
+                   max_reducts=max_reducts)
 
 
 def decision_reducts(X: np.ndarray, y: np.ndarray | Sequence, attributes: Sequence[int] | None = None, *,
@@ -503,7 +619,6 @@ def decision_reducts(X: np.ndarray, y: np.ndarray | Sequence, attributes: Sequen
                      hitting_fraction: float = 1.0, max_reducts: int | None = None) -> ReductResult:
     """Minimal attribute subsets that keep the positive region POS_A(d) (decision-relative reducts)."""
     table = as_table(X)
-    cols = columns(table.shape[1], attributes)
-    masks, weights = discernibility_clauses(table, y, cols, unknown_discerns=unknown_discerns)
-    return _reducts_from_clauses(masks, weights, cols, exact_limit=exact_limit,
-                                 hitting_fraction=hitting_fraction, max_reducts=max_reducts)
+    return _search(table, y, columns(table.shape[1], attributes), exact_limit=exact_limit,
+                   unknown_discerns=unknown_discerns, hitting_fraction=hitting_fraction,
+                   max_reducts=max_reducts)

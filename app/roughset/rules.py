@@ -81,7 +81,8 @@ class RuleSet:
     def fires(self, x: np.ndarray) -> np.ndarray:
         """Which rules a vector satisfies; a condition on an unknown answer is not satisfied."""
         x = np.asarray(x, dtype=np.int64)
-        return ((self.conditions == np.where(x == UNKNOWN, -3, x)) | (self.conditions == DONT_CARE)).all(axis=1)
+        probe = np.where(x == UNKNOWN, -3, x)  # -3 equals no code, not even DONT_CARE
+        return ((self.conditions == probe) | (self.conditions == DONT_CARE)).all(axis=1)
 
     def as_dicts(self, attribute_names: Sequence[str] | None = None,
                  decode_value: Callable[[int, int], object] | None = None,
@@ -109,16 +110,19 @@ class RuleSet:
         return out
 
 
-def empty_ruleset(n_attributes: int, n_objects: int, classes: np.ndarray, kind: RuleKind = "minimal") -> RuleSet:
+def empty_ruleset(n_attributes: int, n_objects: int, classes: np.ndarray,
+                  kind: RuleKind = "minimal") -> RuleSet:
     z = np.zeros(0, dtype=np.int64)
     return RuleSet(np.zeros((0, n_attributes), dtype=np.int64), z, z, z, z, n_objects, classes, kind)
 
 
 def concat(rulesets: Sequence[RuleSet]) -> RuleSet:
     first = rulesets[0]
-    return RuleSet(np.concatenate([r.conditions for r in rulesets]), np.concatenate([r.decision for r in rulesets]),
-                   np.concatenate([r.support for r in rulesets]), np.concatenate([r.matches for r in rulesets]),
-                   np.concatenate([r.class_size for r in rulesets]), first.n_objects, first.classes, first.kind)
+    def joined(name: str) -> np.ndarray:
+        return np.concatenate([getattr(r, name) for r in rulesets])
+
+    return RuleSet(joined("conditions"), joined("decision"), joined("support"), joined("matches"),
+                   joined("class_size"), first.n_objects, first.classes, first.kind)
 
 
 @dataclass
@@ -202,7 +206,8 @@ class RuleInducer:
             if self.certainty_threshold >= 1.0:
                 s.admissible = s.pure.copy()
             else:
-                s.admissible = (s.group >= 0) & (self.support(mask) >= self.certainty_threshold * s.matches - 1e-9)
+                reached = self.support(mask) >= self.certainty_threshold * s.matches - 1e-9
+                s.admissible = (s.group >= 0) & reached
         return s.admissible
 
     def smaller_admissible(self, mask: int) -> np.ndarray:
@@ -278,7 +283,8 @@ class RuleInducer:
         if leftover.size:
             # Rule over the object's known answers within the reduct (all of it for complete rows).
             known = self.X[leftover][:, cols] != UNKNOWN
-            known_masks = (known.astype(np.int64) << np.arange(cols.size)).sum(axis=1)
+            known_masks = (known.astype(np.uint64) << np.arange(cols.size, dtype=np.uint64)).sum(
+                axis=1, dtype=np.uint64)  # unsigned: 64 attributes use the top bit
             for km in np.unique(known_masks):
                 if km == 0:
                     continue
@@ -302,7 +308,8 @@ class RuleInducer:
         order = np.lexsort((*(merged.conditions[:, a] for a in reversed(range(merged.conditions.shape[1]))),
                             merged.lengths, -merged.support, merged.decision))
         out = merged.subset(order)
-        return RuleSet(out.conditions, out.decision, out.support, out.matches, out.class_size, n, self.classes, kind)
+        return RuleSet(out.conditions, out.decision, out.support, out.matches, out.class_size, n,
+                       self.classes, kind)
 
 
 def _relabel(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

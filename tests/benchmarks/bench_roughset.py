@@ -60,7 +60,8 @@ def make_views(persons: int, views: int, tests: int, noise: float, seed: int):
 class BaselineRoughSet:
     """Pure-Python, loop-by-loop version of RoughSetClassifier's defaults (certainty 1, vote count)."""
 
-    def __init__(self, certainty_threshold=1.0, coverage_threshold=0.0, accuracy_threshold=1.0, max_reducts=32):
+    def __init__(self, certainty_threshold=1.0, coverage_threshold=0.0, accuracy_threshold=1.0,
+                 max_reducts=32):
         self.certainty_threshold = certainty_threshold
         self.coverage_threshold = coverage_threshold
         self.accuracy_threshold = accuracy_threshold
@@ -89,7 +90,8 @@ class BaselineRoughSet:
                 if bd[i] == bd[j] or (bd[i] < 0 and bd[j] < 0):
                     continue
                 rj = rows[j]
-                clause = frozenset(a for a in range(m) if ri[a] != rj[a] and ri[a] != UNKNOWN and rj[a] != UNKNOWN)
+                clause = frozenset(a for a in range(m)
+                                   if ri[a] != rj[a] and ri[a] != UNKNOWN and rj[a] != UNKNOWN)
                 if clause:
                     clauses.add(clause)
         absorbed: list[frozenset[int]] = []
@@ -189,7 +191,8 @@ class BaselineRoughSet:
                     votes[d] += 1.0
                 else:
                     partial[d] += certainty * coverage * satisfied / len(subset)
-            for total, source, target in ((sum(votes), votes, rules_score), (sum(partial), partial, partial_score)):
+            for source, target in ((votes, rules_score), (partial, partial_score)):
+                total = sum(source)
                 if total > 0:
                     for c in range(n_classes):
                         target[c] += source[c] / total
@@ -203,8 +206,8 @@ class BaselineRoughSet:
         prior = [s / self.n for s in self.class_size]
 
         def key(c):
-            return (-round(rules_score[c] / libraries, TIE_DECIMALS), -round(partial_score[c] / libraries, TIE_DECIMALS),
-                    -round(similarity[c], TIE_DECIMALS), -round(prior[c], TIE_DECIMALS), c)
+            values = (rules_score[c] / libraries, partial_score[c] / libraries, similarity[c], prior[c])
+            return tuple(-round(v, TIE_DECIMALS) for v in values) + (c,)
 
         return [self.classes[c] for c in sorted(range(n_classes), key=key)]
 
@@ -230,6 +233,12 @@ def run(persons: int, views: int, noise: float, seed: int, baseline_vectors: int
         start = time.perf_counter()
         predictions.append(model.rank(row))
         rank_times.append(time.perf_counter() - start)
+    start = time.perf_counter()
+    batch = model.rank_many(Xt)
+    batch_ms = 1e3 * (time.perf_counter() - start) / len(Xt)
+    assert all(p.classes.tolist() == q.classes.tolist() for p, q in zip(batch, predictions))
+    thesis = RoughSetClassifier(certainty_threshold=0.9, coverage_threshold=0.9).fit(X, y, NAMES)
+    thesis_predictions = thesis.rank_many(Xt)
     unknown_row = Xt[0].copy()
     unknown_row[np.arange(0, len(NAMES), 2)] = UNKNOWN
     result = {
@@ -239,7 +248,10 @@ def run(persons: int, views: int, noise: float, seed: int, baseline_vectors: int
         "reducts": len(model.reducts_), "rules": len(model.rules_),
         "top1": topk(predictions, yt, 1), "top10": topk(predictions, yt, 10),
         "majority_top1": float(np.mean([p.majority == label for p, label in zip(predictions, yt)])),
-        "test_views": int(len(yt)),
+        "test_views": int(len(yt)), "rank_many_ms": batch_ms,
+        "thesis_rules": len(thesis.rules_), "thesis_top1": topk(thesis_predictions, yt, 1),
+        "thesis_top10": topk(thesis_predictions, yt, 10),
+        "thesis_fallback": float(np.mean([p.score_basis != "rules" for p in thesis_predictions])),
         "half_unknown_rank_ms": None,
     }
     start = time.perf_counter()
@@ -271,7 +283,8 @@ def report(r: dict) -> None:
     print(f"  reducts kept {r['reducts']}, distinct rules {r['rules']}")
     print(f"  {'':28s}{'engine':>12s}{'baseline':>12s}{'ratio':>10s}")
     if "baseline_fit_s" in r:
-        print(f"  {'fit (s)':28s}{r['fit_s']:12.3f}{r['baseline_fit_s']:12.3f}{r['baseline_fit_s'] / r['fit_s']:9.1f}x")
+        print(f"  {'fit (s)':28s}{r['fit_s']:12.3f}{r['baseline_fit_s']:12.3f}"
+              f"{r['baseline_fit_s'] / r['fit_s']:9.1f}x")
         print(f"  {'rank per vector (ms)':28s}{r['rank_ms']:12.3f}{r['baseline_rank_ms']:12.1f}"
               f"{r['baseline_rank_ms'] / r['rank_ms']:9.1f}x")
         print(f"  same reducts: {r['same_reducts']}, same rule count: {r['same_rule_count']}, "
@@ -279,9 +292,14 @@ def report(r: dict) -> None:
     else:
         print(f"  {'fit (s)':28s}{r['fit_s']:12.3f}")
         print(f"  {'rank per vector (ms)':28s}{r['rank_ms']:12.3f}")
-    print(f"  rank slowest vector {r['rank_ms_max']:.3f} ms; half-unknown vector {r['half_unknown_rank_ms']:.3f} ms")
+    print(f"  rank_many (vectorised blocks) per vector {r['rank_many_ms']:.3f} ms")
+    print(f"  rank slowest vector {r['rank_ms_max']:.3f} ms; "
+          f"half-unknown vector {r['half_unknown_rank_ms']:.3f} ms")
     print(f"  held-out noisy views ({r['test_views']}): top-1 {r['top1']:.3f}, top-10 {r['top10']:.3f}, "
           f"majority-vote label correct {r['majority_top1']:.3f}")
+    print(f"  thesis thresholds (certainty and coverage >= 0.9): {r['thesis_rules']} rules kept, top-1 "
+          f"{r['thesis_top1']:.3f}, top-10 {r['thesis_top10']:.3f}, {r['thesis_fallback']:.0%} of test views "
+          f"fire no rule (ranked by the partial / nearest fallback)")
     print(f"  goals: fit <= 2 s {'met' if r['fit_s'] <= 2 else 'MISSED'}; "
           f"rank <= 5 ms {'met' if r['rank_ms'] <= 5 else 'MISSED'}")
 

@@ -75,7 +75,8 @@ def rule_measures(X, y, conditions: dict[int, int], decision: int) -> tuple[int,
 
 
 def minimal_rules(X, y, attrs) -> set[tuple[tuple[tuple[int, int], ...], int]]:
-    """Value reducts: for each object, minimal S within attrs (known answers) whose matches all share its decision."""
+    """Value reducts: per object, the minimal S within attrs (known answers only) whose matching objects
+    all share its decision."""
     out = set()
     for i in range(X.shape[0]):
         known = [a for a in attrs if X[i, a] != UNKNOWN]

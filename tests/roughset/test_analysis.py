@@ -35,7 +35,8 @@ def test_thesis_table_answer():
     from tests.roughset.thesis_data import D, X
     expected = sorted([[f"a{k + 1}" for k in r] for r in brute.ind_reducts(X)])
     assert sorted(out["reducts"]) == expected
-    assert sorted(out["decision_reducts"]) == sorted([[f"a{k + 1}" for k in r] for r in brute.pos_reducts(X, D)])
+    expected = sorted([[f"a{k + 1}" for k in r] for r in brute.pos_reducts(X, D)])
+    assert sorted(out["decision_reducts"]) == expected
     assert out["core"] == [] and out["method"] == "exact"
     assert {c["decision"]: sorted(c["lower"]) for c in out["classes"]} == {
         2: sorted(["o1", "o2", "o6"]), 3: sorted(["o3", "o5", "o8", "o10"]), 1: sorted(["o4", "o7", "o9"])}
@@ -105,11 +106,13 @@ def test_attribute_subset():
     ([{"id": 1, "attributes": {"x": 1}, "decision": 0}], ["y"], "attributes", "no object has"),
     ([{"id": 1, "attributes": {"x": 1}, "decision": 0}, {"id": 2, "attributes": {"z": 1}, "decision": 0}],
      None, "objects[1].attributes", "same attributes"),
-    ([{"id": 1, "attributes": {"x": [1]}, "decision": 0}], None, "objects[0].attributes.x", "strings, numbers"),
+    ([{"id": 1, "attributes": {"x": [1]}, "decision": 0}], None, "objects[0].attributes.x",
+     "strings, numbers"),
     ([{"id": 1, "attributes": {"x": 1}}], None, "objects[0]", "decision"),
     ([{"id": 1, "attributes": {"x": 1}, "decision": None}], None, "objects[0].decision", "decision"),
     ([{"id": None, "attributes": {"x": 1}, "decision": 0}], None, "objects[0].id", "id"),
-    ([{"id": 1, "attributes": {"x": float("nan")}, "decision": 0}], None, "objects[0].attributes.x", "finite"),
+    ([{"id": 1, "attributes": {"x": float("nan")}, "decision": 0}], None, "objects[0].attributes.x",
+     "finite"),
 ])
 def test_bad_input_names_the_problem(objects, attributes, field, words):
     with pytest.raises(RoughSetInputError, match=words) as info:

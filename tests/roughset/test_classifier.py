@@ -223,3 +223,21 @@ def test_bad_input_is_refused():
         RoughSetClassifier(coverage_threshold=1.5)
     with pytest.raises(ValueError):
         RoughSetClassifier(vote="loudest")
+
+
+def test_rank_many_in_several_blocks_equals_rank(monkeypatch):
+    import app.roughset.classifier as classifier_module
+
+    Xs, ys, rng = consistent_system(8, unknown=0.1)
+    model = RoughSetClassifier().fit(Xs, ys, names(Xs.shape[1]))
+    tests = np.where(rng.random((23, Xs.shape[1])) < 0.2, UNKNOWN, rng.integers(0, 5, size=(23, Xs.shape[1])))
+    monkeypatch.setattr(classifier_module, "_BATCH_CELLS", 1)  # one vector per block
+    single_blocks = model.rank_many(tests)
+    monkeypatch.undo()
+    together = model.rank_many(tests)
+    for row, a, b in zip(tests, single_blocks, together):
+        c = model.rank(row)
+        for p in (a, b):
+            assert p.classes.tolist() == c.classes.tolist() and np.allclose(p.scores, c.scores)
+            assert p.majority == c.majority and p.library_winners == c.library_winners
+            assert all(np.array_equal(f, g) for f, g in zip(p.fired, c.fired))

@@ -95,6 +95,24 @@ def test_greedy_reducts_are_true_reducts(seed):
 
 
 @pytest.mark.parametrize("seed", SEEDS)
+def test_greedy_clause_search_with_unknowns(seed):
+    # With unknowns that discern nothing the greedy search works on the clauses (Johnson).
+    X, y, _ = random_system(seed, unknown=0.3)
+    greedy = reducts(X, unknown_discerns=False, exact_limit=0)
+    exact = set(brute.known_pair_reducts(X))
+    assert greedy.method == "greedy" and greedy.reducts and set(greedy.reducts) <= exact
+    assert set(greedy.core) == set.intersection(*(set(r) for r in exact))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_greedy_approximate_reducts_are_minimal(seed):
+    X, y, _ = random_system(seed)
+    exact = decision_reducts(X, y, hitting_fraction=0.7)
+    greedy = decision_reducts(X, y, hitting_fraction=0.7, exact_limit=0)
+    assert greedy.method == "greedy" and greedy.reducts and set(greedy.reducts) <= set(exact.reducts)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
 def test_approximate_reducts_hit_the_required_share(seed):
     X, y, _ = random_system(seed)
     masks, weights = discernibility_clauses(X, y)
@@ -114,7 +132,8 @@ def test_absorb_keeps_exactly_the_minimal_clauses(seed):
     rng = np.random.default_rng(seed)
     clauses = rng.integers(1, 64, size=int(rng.integers(1, 30))).astype(np.uint64)
     kept = {int(c) for c in absorb(clauses)}
-    expected = {int(c) for c in clauses if not any(int(d) != int(c) and int(d) & int(c) == int(d) for d in clauses)}
+    values = [int(c) for c in clauses]
+    expected = {c for c in values if not any(d != c and d & c == d for d in values)}
     assert kept == expected
 
 
@@ -129,7 +148,7 @@ def test_minimal_rules_and_measures(seed):
         decision = int(rules.classes[rules.decision[i]])
         got.add((tuple(sorted(conditions.items())), decision))
         support, matches, class_size, n = brute.rule_measures(X, y, conditions, decision)
-        assert rules.support[i] == support and rules.matches[i] == matches and rules.class_size[i] == class_size
+        assert (rules.support[i], rules.matches[i], rules.class_size[i]) == (support, matches, class_size)
         assert rules.strength[i] == pytest.approx(support / n)
         assert rules.certainty[i] == pytest.approx(1.0)
         assert rules.coverage[i] == pytest.approx(support / class_size)
@@ -143,7 +162,8 @@ def test_possible_and_elementary_rules_measures(seed):
     X, y, _ = random_system(seed, unknown=0.15)
     for rules in (induce_rules(X, y, possible_rules=True), induce_rules(X, y, minimal=False)):
         for i in range(len(rules)):
-            conditions = {int(k): int(rules.conditions[i, k]) for k in np.flatnonzero(rules.conditions[i] >= 0)}
+            tested = np.flatnonzero(rules.conditions[i] >= 0)
+            conditions = {int(k): int(rules.conditions[i, k]) for k in tested}
             assert conditions, "a rule always tests at least one known answer"
             decision = int(rules.classes[rules.decision[i]])
             support, matches, class_size, _ = brute.rule_measures(X, y, conditions, decision)

@@ -121,7 +121,8 @@ def test_table_3_3_20_and_3_3_21_class_accuracy():
     for attrs in (a(4, 7, 8), a(7, 8), a(4, 8), a(4, 7)):
         rows = class_approximations(X, D, attrs)
         assert [r.accuracy for r in rows] == [1.0, 1.0, 1.0]  # Table 3.3.21's 0.4 / 0.25 do not hold
-    sizes = {r.decision: (r.objects.size, r.lower.size, r.upper.size) for r in class_approximations(X, D, a(4, 7, 8))}
+    rows = class_approximations(X, D, a(4, 7, 8))
+    sizes = {r.decision: (r.objects.size, r.lower.size, r.upper.size) for r in rows}
     assert sizes == {1: (3, 3, 3), 2: (3, 3, 3), 3: (4, 4, 4)}
 
 
