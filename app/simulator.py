@@ -408,12 +408,87 @@ def simulate_views(population: Population, per_person: int, condition: str, seed
                           {key: value & ~unknown[key] for key, value in correct.items()})
 
 
-def oracle_log_likelihood(population: Population, views: SimulatedViews, i: int) -> np.ndarray:
-    """log P(view i | person) for every person under the simulator's own model, knowing each person's
-    hidden perceived values: a ceiling no method that sees only records and views can beat on average.
+@dataclass(frozen=True, eq=False)
+class PerceptionPosterior:
+    """What the simulator's own model infers about every person's hidden perception from training views."""
 
-    Only the witness's identity is integrated out approximately (skill 1, biases as extra variance,
-    rounding as uniform variance), so it is an estimate of the Bayes ceiling, not its exact value.
+    codes: list[np.ndarray]  # per facial attribute, (n, K+1) posterior over the perceived code
+    age_offset: tuple[np.ndarray, np.ndarray]  # posterior mean and variance of the perceived-age offset
+    height_offset: tuple[np.ndarray, np.ndarray]
+
+
+def _perceived_prior(key: str) -> np.ndarray:
+    """Q(perceived | label) of the simulator, (K+1, K+1)."""
+    size = len(FACIAL_DISTRIBUTIONS[key])
+    q = np.zeros((size + 1, size + 1))
+    shift = SHIFT_PROBABILITY[key]
+    for label in range(1, size + 1):
+        q[label, label] = 1 - shift
+        for other in SIMILAR[key][label]:
+            q[label, other] += shift / len(SIMILAR[key][label])
+    return q
+
+
+def _age_noise(params: ConditionParameters, age: np.ndarray) -> np.ndarray:
+    return ((params.age_sd_intercept + params.age_sd_slope * age) ** 2 + params.witness_age_bias_sd ** 2
+            + params.age_heaping * 25 / 12 + 1 / 12)
+
+
+def _height_noise(params: ConditionParameters) -> float:
+    return params.height_sd ** 2 + params.witness_height_bias_sd ** 2 + params.height_inches * 2.54 ** 2 / 12
+
+
+def perception_posterior(population: Population, training: SimulatedViews) -> PerceptionPosterior:
+    """Posterior over each person's perceived values given its training views, under the true model."""
+    params = CONDITIONS[training.condition]
+    n = len(population)
+    p = training.person
+    codes = []
+    for j, key in enumerate(FACIAL_KEYS):
+        table = _answer_table(key, params)
+        log_w = np.log(np.maximum(_perceived_prior(key)[population.codes[:, j]], 1e-300))
+        a = training.codes[:, j].astype(np.int64)
+        known = a > 0
+        c = training.confidence[known, 3 + j]
+        for v in range(1, table.shape[0]):
+            hit = a[known] == v
+            p_sure = np.where(hit, params.sure_if_right, params.sure_if_wrong)
+            term = np.log(table[v, a[known]]) + np.where(c == 1, np.log(p_sure), np.log(1 - p_sure))
+            log_w[:, v] += np.bincount(p[known], weights=term, minlength=n)
+        log_w[:, 0] = -np.inf
+        w = np.exp(log_w - log_w.max(axis=1, keepdims=True))
+        codes.append(w / w.sum(axis=1, keepdims=True))
+    offsets = []
+    for key, prior_sd in (("age", PERCEIVED_AGE_SD), ("height_cm", PERCEIVED_HEIGHT_SD)):
+        if key == "age":
+            known = training.age >= 0
+            t = population.age[p[known]].astype(np.float64)
+            rho, anchor, noise = params.age_regression, MEAN_AGE_ANCHOR, _age_noise(params, t)
+            y = training.age[known].astype(np.float64)
+        else:
+            known = np.isfinite(training.height)
+            t = population.height[p[known]].astype(np.float64)
+            rho = params.height_regression
+            anchor = np.where(population.gender[p[known]] == 1, HEIGHT_MEAN[1], HEIGHT_MEAN[0])
+            noise = np.full(len(t), _height_noise(params))
+            y = training.height[known].astype(np.float64)
+        # y = (1 - rho)(t + offset) + rho anchor + e: conjugate Gaussian update of the offset.
+        resid = y - (1 - rho) * t - rho * anchor
+        precision = 1 / prior_sd ** 2 + np.bincount(p[known], weights=(1 - rho) ** 2 / noise, minlength=n)
+        mean = np.bincount(p[known], weights=(1 - rho) * resid / noise, minlength=n) / precision
+        offsets.append((mean, 1 / precision))
+    return PerceptionPosterior(codes, offsets[0], offsets[1])
+
+
+def oracle_log_likelihood(population: Population, views: SimulatedViews, i: int,
+                          posterior: PerceptionPosterior | None = None) -> np.ndarray:
+    """log P(view i | person) for every person under the simulator's own model.
+
+    Without ``posterior`` it knows each person's hidden perceived values: a ceiling no method that sees
+    only records and views can reach. With a ``perception_posterior`` of the training views it infers
+    them as well as the true model can: the best a method can do with the same training data. Only the
+    witness's identity is integrated out approximately (skill 1, biases as extra variance, rounding as
+    uniform variance), so both are estimates, not exact bounds.
     """
     params = CONDITIONS[views.condition]
     n = len(population)
@@ -431,29 +506,37 @@ def oracle_log_likelihood(population: Population, views: SimulatedViews, i: int)
         ll += confidence_term(hit, int(conf[0]))
     if views.age[i] >= 0:
         a = float(views.age[i])
-        pa = population.age + population.perceived_age_offset.astype(np.float64)
+        offset, extra = ((population.perceived_age_offset.astype(np.float64), 0.0) if posterior is None
+                         else posterior.age_offset)
+        pa = population.age + offset
         mu = pa + params.age_regression * (MEAN_AGE_ANCHOR - pa)
-        sd2 = ((params.age_sd_intercept + params.age_sd_slope * pa) ** 2 + params.witness_age_bias_sd ** 2
-               + params.age_heaping * 25 / 12 + 1 / 12)
+        sd2 = _age_noise(params, pa) + (1 - params.age_regression) ** 2 * extra
         dens = np.exp(-0.5 * (a - mu) ** 2 / sd2) / np.sqrt(2 * math.pi * sd2)
         ll += np.log((1 - params.age_gross_error) * dens + params.age_gross_error / 55)
         ll += confidence_term(np.abs(a - pa) <= 5, int(conf[1]))
     if np.isfinite(views.height[i]):
         h = float(views.height[i])
-        ph = population.height + population.perceived_height_offset.astype(np.float64)
+        offset, extra = ((population.perceived_height_offset.astype(np.float64), 0.0) if posterior is None
+                         else posterior.height_offset)
+        ph = population.height + offset
         mean = np.where(population.gender == 1, HEIGHT_MEAN[1], HEIGHT_MEAN[0])
         mu = ph + params.height_regression * (mean - ph)
-        sd2 = params.height_sd ** 2 + params.witness_height_bias_sd ** 2 + params.height_inches * 2.54 ** 2 / 12
-        ll += -0.5 * (h - mu) ** 2 / sd2
+        sd2 = _height_noise(params) + (1 - params.height_regression) ** 2 * extra
+        ll += -0.5 * (h - mu) ** 2 / sd2 - 0.5 * np.log(sd2)
         ll += confidence_term(np.abs(h - ph) <= 5 + 1e-3, int(conf[2]))
     for j, key in enumerate(FACIAL_KEYS):
         a = int(views.codes[i, j])
         if a <= 0:
             continue
         table = _answer_table(key, params)
-        perceived = population.perceived_codes[:, j]
-        ll += np.log(table[perceived, a])
-        ll += confidence_term(perceived == a, int(conf[3 + j]))
+        c = int(conf[3 + j])
+        if posterior is None:
+            perceived = population.perceived_codes[:, j]
+            ll += np.log(table[perceived, a])
+            ll += confidence_term(perceived == a, c)
+        else:
+            per_v = table[:, a] * np.exp(confidence_term(np.arange(table.shape[0]) == a, c))
+            ll += np.log(np.maximum(posterior.codes[j] @ per_v, 1e-300))
     return ll
 
 

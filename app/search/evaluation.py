@@ -16,8 +16,9 @@ Reported per method and condition:
   (excluded by the query filter; without training views for roughset).
 - kept: mean share of the gallery the method's candidate set keeps (the query's search-space
   reduction, Figure 3.3.13; 1.0 for a method that ranks everyone).
-- ``oracle`` (evaluation only): the simulator's own likelihood with each person's hidden perceived
-  values (``simulator.oracle_log_likelihood``): an estimate of the best any method could do.
+- ``oracle`` and ``oracle_views`` (evaluation only): the simulator's own likelihood with each person's
+  hidden perceived values known, or inferred from the same training views under the true model
+  (``simulator.oracle_log_likelihood``): a ceiling, and about the best a method could do with the data.
 """
 
 from __future__ import annotations
@@ -40,21 +41,23 @@ TEST_WITNESS_OFFSET = 1_000_000  # test witnesses are never training witnesses
 
 
 class OracleMethod(Method):
-    """Evaluation only: ranks by the simulator's true likelihood (hidden perceived values known)."""
+    """Evaluation only: ranks by the simulator's true likelihood.
 
-    name = "oracle"
-    description = "Simulator's own likelihood with the hidden perceived values (a ceiling, evaluation only)."
+    ``oracle``: the hidden perceived values known. ``oracle_views``: inferred from the training views
+    under the true model (``simulator.perception_posterior``), the best any method could do with the
+    same training data.
+    """
 
-    def __init__(self, population: simulator.Population, views: simulator.SimulatedViews):
+    description = "The simulator's own likelihood (a ceiling, evaluation only)."
+
+    def __init__(self, population: simulator.Population, views: simulator.SimulatedViews,
+                 training: simulator.SimulatedViews | None = None):
         self.population, self.views = population, views
-
-    def rank_view(self, i: int, limit: int) -> Ranking:
-        ll = simulator.oracle_log_likelihood(self.population, self.views, i)
-        order = top_k_order([-ll], limit)
-        return Ranking(self.name, order, np.zeros(len(order)), [{} for _ in order], {}, None)
+        self.posterior = simulator.perception_posterior(population, training) if training is not None else None
+        self.name = "oracle" if training is None else "oracle_views"
 
     def rank_views(self, rows: Sequence[int], limit: int) -> Ranking:
-        ll = sum(simulator.oracle_log_likelihood(self.population, self.views, i) for i in rows)
+        ll = sum(simulator.oracle_log_likelihood(self.population, self.views, i, self.posterior) for i in rows)
         order = top_k_order([-ll], limit)
         return Ranking(self.name, order, np.zeros(len(order)), [{} for _ in order], {}, None)
 
@@ -68,11 +71,12 @@ def _method_factories() -> dict[str, Any]:
         "witness_model_dirichlet": lambda: WitnessModel(perception="dirichlet", name="witness_model_dirichlet"),
         "witness_model_none": lambda: WitnessModel(perception="none", name="witness_model_none"),
         "oracle": None,
+        "oracle_views": None,
     }
 
 
 EVALUATION_METHODS: tuple[str, ...] = tuple(_method_factories())
-DEFAULT_METHODS: tuple[str, ...] = ("query", "query_trusted", "roughset", "witness_model", "oracle")
+DEFAULT_METHODS: tuple[str, ...] = ("query", "query_trusted", "roughset", "witness_model", "oracle_views", "oracle")
 
 # What the thesis reports (percentages), with where it says it; None = not reported.
 THESIS_REFERENCE: list[dict[str, Any]] = [
@@ -209,9 +213,9 @@ def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2
         order = np.argsort(test.person, kind="stable")
         groups = np.split(order, np.cumsum(np.bincount(test.person, minlength=persons))[:-1])
         for m in wanted:
-            if m == "oracle":
-                oracle = OracleMethod(population, test)
-                _evaluate(result, "oracle", condition, gallery, None, descriptions, test, groups, fusion, limit,
+            if m in ("oracle", "oracle_views"):
+                oracle = OracleMethod(population, test, train if m == "oracle_views" else None)
+                _evaluate(result, oracle.name, condition, gallery, None, descriptions, test, groups, fusion, limit,
                           0.0, oracle)
                 continue
             method = factories[m]() if isinstance(m, str) else m
@@ -222,7 +226,10 @@ def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2
                       fit_seconds, None)
     if any(r.method == "oracle" for r in result.results):
         result.notes.append("oracle = the simulator's likelihood knowing every person's hidden perceived values "
-                            "(witness identity integrated approximately): an estimate of the ceiling.")
+                            "(witness identity integrated approximately): a ceiling no method can reach.")
+    if any(r.method == "oracle_views" for r in result.results):
+        result.notes.append("oracle_views = the simulator's likelihood with the perceived values inferred from the "
+                            "same training views under the true model: about the best any method can do here.")
     return result
 
 
@@ -234,7 +241,8 @@ def _evaluate(result: EvaluationResult, name: str, condition: str, gallery: Gall
         start = time.perf_counter()
         if not fused:
             for i, d in enumerate(descriptions):
-                ranking = oracle.rank_view(i, limit) if oracle else method.rank(gallery, [d], limit=limit)  # type: ignore[union-attr]
+                ranking = (oracle.rank_views([i], limit) if oracle
+                           else method.rank(gallery, [d], limit=limit))  # type: ignore[union-attr]
                 rankings.append((ranking, int(test.person[i])))
         else:
             for person, rows in enumerate(groups):

@@ -8,13 +8,13 @@ from app.search.evaluation import THESIS_REFERENCE, TOP_K, run_evaluation
 @pytest.fixture(scope="module")
 def result():
     return run_evaluation(persons=40, train_views=3, test_views=2, seed=5,
-                          methods=["query", "witness_model", "oracle"], fusion=True)
+                          methods=["query", "witness_model", "oracle", "oracle_views"], fusion=True)
 
 
 def test_every_method_condition_and_fusion_is_reported(result):
     keys = {(r.method, r.condition, r.fused) for r in result.results}
-    assert keys == {(m, c, f) for m in ("query", "witness_model", "oracle") for c in ("viewed", "forensic")
-                    for f in (False, True)}
+    assert keys == {(m, c, f) for m in ("query", "witness_model", "oracle", "oracle_views")
+                    for c in ("viewed", "forensic") for f in (False, True)}
     for r in result.results:
         tops = [r.top[k] for k in TOP_K]
         assert tops == sorted(tops) and 0 <= tops[0] and tops[-1] <= 1
@@ -32,14 +32,15 @@ def test_table_and_json_carry_the_thesis_reference(result):
     assert "thesis roughset" in table and "92.29" in table and "47.28" in table and "2.33" in table
     data = json.loads(json.dumps(result.to_json()))  # plain JSON types, as the CLI prints them
     assert data["thesis_reference"] == THESIS_REFERENCE
-    assert {row["method"] for row in data["results"]} == {"query", "witness_model", "oracle"}
+    assert {row["method"] for row in data["results"]} == {"query", "witness_model", "oracle", "oracle_views"}
     assert "top10" in data["results"][0]["top"]
 
 
 def test_deterministic_from_the_seed(result):
     again = run_evaluation(persons=40, train_views=3, test_views=2, seed=5, methods=["query", "witness_model"],
                            fusion=False)
-    first = {(r.method, r.condition): r.top for r in result.results if not r.fused and r.method != "oracle"}
+    first = {(r.method, r.condition): r.top for r in result.results
+             if not r.fused and r.method in ("query", "witness_model")}
     assert {(r.method, r.condition): r.top for r in again.results} == first
 
 

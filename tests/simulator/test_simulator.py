@@ -102,3 +102,15 @@ def test_oracle_ranks_the_true_person_high():
     ranks = [int(np.sum(simulator.oracle_log_likelihood(small, v, i) >
                         simulator.oracle_log_likelihood(small, v, i)[v.person[i]])) for i in range(50)]
     assert np.mean(np.array(ranks) < 10) > 0.8
+
+
+def test_perception_posterior_recovers_perceived_values_from_views():
+    small = simulator.simulate_population(300, 10)
+    train = simulator.simulate_views(small, 5, "viewed", seed=5)
+    posterior = simulator.perception_posterior(small, train)
+    for j in range(len(FACIAL_KEYS)):
+        guess = posterior.codes[j].argmax(axis=1)
+        # better than taking the expert label for the perceived value
+        assert np.mean(guess == small.perceived_codes[:, j]) >= np.mean(small.codes[:, j] == small.perceived_codes[:, j])
+    mean, var = posterior.age_offset
+    assert np.corrcoef(mean, small.perceived_age_offset)[0, 1] > 0.2 and np.all(var < simulator.PERCEIVED_AGE_SD ** 2)
