@@ -3,7 +3,7 @@
 Modules (plain numpy, no web or ORM imports):
 - ``engine``: information systems of integer codes (-1 = unknown): elementary sets, approximations
   and their accuracy, positive region, discernibility matrix and function, all reducts and the core
-  (exact bitset search up to 20 attributes, greedy Johnson beyond), decision-relative reducts.
+  (exact bitset search up to 20 attributes, greedy beyond), decision-relative reducts.
 - ``rules``: decision rules per reduct (minimal rules = value reducts), support, strength, certainty,
   coverage, threshold filters; rules held as arrays for vectorised matching.
 - ``classifier``: ``RoughSetClassifier`` (reducts -> accuracy filter -> one rule library per reduct ->
@@ -47,13 +47,14 @@ Where this departs from the thesis (checked by hand and in tests/roughset agains
    Table 3.3.24 mean the thesis's reducts were not all exact. The filter is implemented; it acts on
    inconsistent tables and on approximate reducts (``hitting_fraction`` < 1).
 11. The thesis keeps rules with certainty and coverage above 90%. With 5 views per person a rule
-   covers all of a person's views only rarely (8 rules of ~66,000 on the benchmark data), so the
-   classifier's defaults are certainty >= 1.0 (exact minimal rules) and coverage >= 0.
+   rarely covers all of a person's views: on the benchmark data (300 persons, 25% noise) those
+   thresholds keep 227 of 74,390 rules and 75% of held-out views fire no rule at all. The
+   classifier's defaults are therefore certainty >= 1.0 (exact minimal rules) and coverage >= 0.
 12. Vote share: 50 of 75 rules is 66.67%, not 66.37%; "the ratio between the number of rules and the
    number supporting a class" is inverted in the prose; we use supporting / all fired rules.
 13. Unspecified by the thesis and chosen here: unknown answers (see ``engine``, ``rules``,
-   ``classifier``), ranking of classes no rule voted for (partial matches, then nearest view, then
-   class frequency), deterministic tie-breaking.
+   ``classifier``), ranking of classes no rule voted for (nearest training view, then partial rule
+   matches, then class frequency), deterministic tie-breaking.
 """
 
 from app.roughset.analysis import MAX_OBJECTS, RoughSetInputError, analyze

@@ -24,14 +24,21 @@ rank(x), for a test vector of codes (-1 = unknown answer):
    by most libraries (Figure 3.3.19).
  - Ranking of every class (Figures 3.3.20/3.3.21), lexicographic and deterministic:
      1. mean vote share over all libraries (``score_basis="rules"``);
-     2. classes no rule voted for: partial matching, the same shares computed from the rules that did
-        not fire, each weighted by certainty x coverage x (satisfied conditions / conditions);
-     3. then nearest training view: the best share of the known test answers that a view of the class
-        repeats, over the attributes of the kept reducts (Hamming similarity);
+     2. classes no rule voted for: the nearest training view, i.e. the best share of the test's known
+        answers that one view of the class repeats, over the attributes of the kept reducts (Hamming
+        similarity);
+     3. then partial matching: the vote shares computed from the rules that did not fire, each
+        weighted by certainty x coverage x (satisfied conditions / conditions);
      4. then class frequency in training, then class order.
+   Nearest view comes before partial matching because it was measured better when few rules fire:
+   with the thesis's 0.9/0.9 thresholds (75% of held-out views fire no rule) top-10 is 0.98 in this
+   order against 0.21 the other way round; with the default thresholds both orders give the same.
    ``scores`` are the values of the first of these levels on which this vector has any evidence
    (``score_basis``), so they lie in [0, 1] and never increase down the ranking; ``basis`` says per
    ranked class which level placed it. A vector of only unknowns is ranked by class frequency.
+
+rank_many(X) computes the same in blocks of vectors (firing, votes, partial tables and similarity as
+(batch, ...) arrays); the block size bounds memory to a few million cells.
 """
 
 from __future__ import annotations
@@ -378,13 +385,13 @@ class RoughSetClassifier:
         prior = np.broadcast_to(self._prior, (batch, n_classes))
 
         # Rounded keys: sums taken in different orders must not break ties that class order should.
-        keys = [np.round(v, _TIE_DECIMALS) for v in (by_rules, by_partial, similarity, prior)]
+        keys = [np.round(v, _TIE_DECIMALS) for v in (by_rules, similarity, by_partial, prior)]
         index = np.broadcast_to(np.arange(n_classes), (batch, n_classes))
         order = np.lexsort((index, *(-k for k in reversed(keys))), axis=-1)
         position = np.empty_like(order)
         np.put_along_axis(position, order, index, axis=1)
-        levels = (("rules", by_rules), ("partial", by_partial), ("nearest", similarity), ("prior", prior))
-        basis = np.select([by_rules > 0, by_partial > 0, similarity > 0], ["rules", "partial", "nearest"],
+        levels = (("rules", by_rules), ("nearest", similarity), ("partial", by_partial), ("prior", prior))
+        basis = np.select([by_rules > 0, similarity > 0, by_partial > 0], ["rules", "nearest", "partial"],
                           "prior")
 
         spoke = votes.sum(axis=2) > 0  # (batch, libraries)

@@ -17,8 +17,11 @@ How unknowns are treated here:
 Reducts are minimal hitting sets of the discernibility clauses. The exact search enumerates every
 subset of the candidate attributes as a bitmask (up to ``EXACT_LIMIT`` = 20 attributes): the weight of
 clauses each subset misses is a subset-sum (zeta) transform of the clause histogram, O(m 2^m), so the
-cost does not grow with the number of object pairs. Beyond that, a greedy Johnson search (started
-from several attributes, each result pruned to a minimal reduct) is used, and ``method`` says so.
+cost does not grow with the number of object pairs. Beyond that the search is greedy and ``method``
+says so: QuickReduct on partitions (add the attribute that most refines the partition / grows POS,
+then drop what is redundant; no object pairs needed), or, when unknowns must not discern or for
+approximate reducts, Johnson's heuristic on the clauses. Both start from several attributes and
+prune every result to a minimal reduct; the core stays exact.
 """
 
 from __future__ import annotations

@@ -206,7 +206,7 @@ class BaselineRoughSet:
         prior = [s / self.n for s in self.class_size]
 
         def key(c):
-            values = (rules_score[c] / libraries, partial_score[c] / libraries, similarity[c], prior[c])
+            values = (rules_score[c] / libraries, similarity[c], partial_score[c] / libraries, prior[c])
             return tuple(-round(v, TIE_DECIMALS) for v in values) + (c,)
 
         return [self.classes[c] for c in sorted(range(n_classes), key=key)]
@@ -299,7 +299,7 @@ def report(r: dict) -> None:
           f"majority-vote label correct {r['majority_top1']:.3f}")
     print(f"  thesis thresholds (certainty and coverage >= 0.9): {r['thesis_rules']} rules kept, top-1 "
           f"{r['thesis_top1']:.3f}, top-10 {r['thesis_top10']:.3f}, {r['thesis_fallback']:.0%} of test views "
-          f"fire no rule (ranked by the partial / nearest fallback)")
+          f"fire no rule (ranked by the nearest-view / partial fallback)")
     print(f"  goals: fit <= 2 s {'met' if r['fit_s'] <= 2 else 'MISSED'}; "
           f"rank <= 5 ms {'met' if r['rank_ms'] <= 5 else 'MISSED'}")
 

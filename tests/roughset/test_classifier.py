@@ -241,3 +241,23 @@ def test_rank_many_in_several_blocks_equals_rank(monkeypatch):
             assert p.classes.tolist() == c.classes.tolist() and np.allclose(p.scores, c.scores)
             assert p.majority == c.majority and p.library_winners == c.library_winners
             assert all(np.array_equal(f, g) for f, g in zip(p.fired, c.fired))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_classes_without_votes_follow_the_nearest_view(seed):
+    Xs, ys, rng = consistent_system(seed, n_classes=8, unknown=0.1)
+    model = RoughSetClassifier(coverage_threshold=0.5).fit(Xs, ys, names(Xs.shape[1]))  # sparse rules
+    used = sorted({a for r in model.reducts_ for a in r})
+    for _ in range(10):
+        x = np.where(rng.random(Xs.shape[1]) < 0.2, UNKNOWN, rng.integers(0, 4, size=Xs.shape[1]))
+        p = model.rank(x)
+        check_prediction(model, p)
+        asked = [a for a in used if x[a] != UNKNOWN]
+        best = {}
+        for row, label in zip(Xs, ys):
+            share = sum(row[a] == x[a] for a in asked) / len(asked) if asked else 0.0
+            best[label] = max(best.get(label, 0.0), share)
+        unvoted = [c for c, b in zip(p.classes.tolist(), p.basis.tolist()) if b != "rules"]
+        assert all(best[a] >= best[b] - 1e-12 for a, b in zip(unvoted, unvoted[1:]))
+        if p.score_basis == "nearest":
+            assert np.allclose(p.scores, [best[c] for c in p.classes.tolist()])
