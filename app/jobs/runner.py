@@ -19,10 +19,17 @@ class EmbeddedConsumer(Consumer):
 
 
 def _load_tasks() -> None:
-    import importlib.util
+    import app.sketches.tasks  # noqa: F401 - registers the tasks with huey
 
-    if importlib.util.find_spec("app.sketches.tasks") is not None:
-        import app.sketches.tasks  # noqa: F401 - registers the tasks with huey
+
+def _sweep_at_start() -> None:
+    """What a killed worker left running is picked up (once its heartbeat is stale) without waiting a minute."""
+    from app.sketches.service import sweep
+
+    try:
+        sweep()
+    except Exception:  # noqa: BLE001 - the periodic sweep tries again within a minute
+        log.exception("start-up sweep failed")
 
 
 def start_embedded_worker() -> Consumer:
@@ -33,6 +40,7 @@ def start_embedded_worker() -> Consumer:
     consumer = EmbeddedConsumer(huey, workers=settings.worker_threads, worker_type="thread",
                                 periodic=True, check_worker_health=True, scheduler_interval=1)
     consumer.start()
+    _sweep_at_start()
     log.info("embedded sketch worker started (%d thread(s))", settings.worker_threads)
     return consumer
 
@@ -48,4 +56,5 @@ def run_worker(threads: int) -> None:
     _load_tasks()
     consumer = Consumer(huey, workers=threads, worker_type="thread", periodic=True, check_worker_health=True,
                         scheduler_interval=1)
+    _sweep_at_start()
     consumer.run()
