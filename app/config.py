@@ -40,6 +40,9 @@ class Settings(BaseSettings):
     huey_url: str = ""
     retrain_in_background: bool = True  # learned methods retrain on a thread after views change  # empty: SQLite queue next to the database, or the same PostgreSQL database
 
+    # Caps the SQLite file (pages of 4 KiB; 0 = no cap): a full disk made reproducible, and a quota.
+    sqlite_max_page_count: int = 0
+
     # Limits on input.
     max_csv_bytes: int = 20 * 1024 * 1024
     max_csv_rows: int = 200_000

@@ -48,6 +48,8 @@ def make_engine(url: str) -> Engine:
             cursor.execute("PRAGMA foreign_keys=ON")
             cursor.execute("PRAGMA busy_timeout=30000")
             cursor.execute("PRAGMA synchronous=NORMAL")
+            if get_settings().sqlite_max_page_count:
+                cursor.execute(f"PRAGMA max_page_count={int(get_settings().sqlite_max_page_count)}")
             cursor.close()
 
         @event.listens_for(engine, "begin")

@@ -155,30 +155,22 @@ def create_app() -> FastAPI:
 
     from app.audit.router import router as audit_router
     from app.auth.router import router as auth_router
+    from app.calibration.router import router as calibration_router
     from app.cases.router import router as cases_router
+    from app.kinematics.router import router as kinematics_router
     from app.persons.router import router as persons_router
+    from app.prototypes.router import router as prototypes_router
+    from app.roughset.router import router as roughset_router
+    from app.search.router import router as search_router
+    from app.sketches.router import router as sketches_router
     from app.views.router import router as views_router
 
-    for router in (auth_router, audit_router, persons_router, views_router, cases_router):
+    for router in (auth_router, audit_router, persons_router, views_router, cases_router, search_router,
+                   roughset_router, prototypes_router, sketches_router, calibration_router, kinematics_router):
         app.include_router(router)
-    for module in ("app.search.router", "app.roughset.router", "app.calibration.router",
-                   "app.kinematics.router", "app.sketches.router", "app.prototypes.router"):
-        _include_if_present(app, module)
 
     _mount_console(app, settings.frontend_dist)
     return app
-
-
-def _include_if_present(app: FastAPI, module: str) -> None:
-    import importlib
-
-    try:
-        router = importlib.import_module(module).router
-    except ModuleNotFoundError as error:
-        if error.name and module.startswith(error.name):
-            return
-        raise
-    app.include_router(router)
 
 
 def _mount_console(app: FastAPI, dist: Path) -> None:
