@@ -15,6 +15,9 @@ from pathlib import Path
 
 import pytest
 
+# The HTTP fixtures (app, client, login, officer/analyst/admin) for every suite that needs them.
+pytest_plugins = ["tests.api_fixtures"]
+
 _TMP = Path(tempfile.mkdtemp(prefix="eyewitness-tests-"))
 TEST_DATABASE_URL = os.environ.get("TEST_DATABASE_URL") or f"sqlite:///{_TMP / 'test.db'}"
 os.environ["DATABASE_URL"] = TEST_DATABASE_URL

@@ -71,6 +71,7 @@ def require(role: str):
                             {"needs": role, "role": principal.role})
         return principal
 
+    dependency.required_role = role  # read by the access-matrix test and the docs
     return dependency
 
 

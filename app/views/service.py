@@ -95,7 +95,7 @@ def page(session: Session, *, person_external_id: str | None, condition: str | N
     if condition:
         stmt = stmt.where(TrainingView.condition == condition)
     total = session.scalar(select(func.count()).select_from(stmt.subquery())) or 0
-    rows = session.execute(stmt.order_by(TrainingView.id).offset(offset).limit(limit)).tuples().all()
+    rows = session.execute(stmt.order_by(TrainingView.id).offset(offset).limit(limit)).all()
     return [(v, e) for v, e in rows], total
 
 

@@ -6,7 +6,7 @@ from sqlalchemy.exc import DBAPIError
 
 from app.audit.models import AuditEvent
 from app.audit.service import verify_chain
-from tests.api.conftest import person_payload
+from tests.api_fixtures import person_payload
 
 
 def actions(db):

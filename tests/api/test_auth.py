@@ -7,7 +7,7 @@ from sqlalchemy import select, update
 from app.audit.models import AuditEvent
 from app.auth.models import AuthToken, User
 from app.common.types import utcnow
-from tests.api.conftest import PASSWORD
+from tests.api_fixtures import PASSWORD
 
 
 def test_health_needs_no_login(client):

@@ -3,7 +3,7 @@ from __future__ import annotations
 import csv
 import io
 
-from tests.api.conftest import CSV_HEADER
+from tests.api_fixtures import CSV_HEADER
 
 GOOD = CSV_HEADER + "C-1,F,33,162.56,1,3,4,3,2,5,1\nC-2,M,47,172.72,4,4,2,4,3,2,1\nC-3,M,22,180.34,2,4,2,3,3,8,\n"
 

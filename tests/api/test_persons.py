@@ -3,7 +3,7 @@ from __future__ import annotations
 from sqlalchemy import select
 
 from app.audit.models import AuditEvent
-from tests.api.conftest import person_payload
+from tests.api_fixtures import person_payload
 
 
 def test_create_read_update_soft_delete_keeps_history(client, analyst, officer):

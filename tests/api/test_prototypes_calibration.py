@@ -2,7 +2,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from tests.api.conftest import person_payload
+from tests.api_fixtures import person_payload
 
 SVG_NS = "{http://www.w3.org/2000/svg}"
 
