@@ -14,6 +14,9 @@ v = w + Rx(q5) g is the fixed lower-arm-plus-hand vector (``fk.py``):
    sin(q2 + atan2(uy, ux)) = d_y / hypot(ux, uy): two branches for q2.
 3. The rest is a rotation in the x-z plane: q1 = atan2(d_x, d_z) - atan2(m_x, m_z), m = Rz(q2) u.
 
+Nothing above needs v's direction: the same steps solve any end-effector point g of the r_wrist
+frame (``tool_offset``, e.g. a pen tip), with v = w + Rx(q5) g = (wx + gx, gy c5 - gz s5, gy s5 + gz c5).
+
 Up to four branches (2 for q4 x 2 for q2); those within the URDF limits are kept and the one nearest
 a reference posture is returned. A point with no valid branch is reported unreachable, with the
 best-effort angles (clipped to the limits) and their true residual; it is never silently clipped.
@@ -38,30 +41,32 @@ from __future__ import annotations
 import numpy as np
 
 from app.kinematics.common import DRAWING_POSTURE, IKResult, POSITION_TOLERANCE, as_points, wrap
-from app.kinematics.fk import fk
-from app.kinematics.nao import GRIPPER_OFFSET, LOWER, RIGHT_ARM, UPPER
+from app.kinematics.fk import as_tool, fk
+from app.kinematics.nao import LOWER, RIGHT_ARM, UPPER
 
 _S = np.asarray(RIGHT_ARM[0].parent_offset)
 _E = np.asarray(RIGHT_ARM[2].parent_offset)
 _W = np.asarray(RIGHT_ARM[4].parent_offset)
-_G = np.asarray(GRIPPER_OFFSET)
 # Rounding slack on the cosine/sine arguments and the limits.
 _SLACK = 1e-12
 
 
-def _branches(d: np.ndarray, q3: np.ndarray, q5: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _branches(d: np.ndarray, q3: np.ndarray, q5: np.ndarray, tool: tuple[float, float, float]
+              ) -> tuple[np.ndarray, np.ndarray]:
     """All four (q1, q2, q3, q4, q5) branches for shoulder-relative targets d (N, 3).
 
-    q3, q5: (N,) fixed elbow and wrist yaws. Returns (N, 4, 5) angles (wrapped, limits not
-    checked) and (N, 4) geometric validity.
+    q3, q5: (N,) fixed elbow and wrist yaws; tool: (gx, gy, gz) end-effector point in the r_wrist
+    frame. Returns (N, 4, 5) angles (wrapped, limits not checked) and (N, 4) geometric validity.
     """
     n = len(d)
     q3 = np.broadcast_to(np.asarray(q3, dtype=float), (n,))
     q5 = np.broadcast_to(np.asarray(q5, dtype=float), (n,))
     c3, s3 = np.cos(q3)[:, None], np.sin(q3)[:, None]
-    vx = _W[0] + _G[0]  # v = w + Rx(q5) g
-    vy = (-_G[2] * np.sin(q5))[:, None]
-    vz = (_G[2] * np.cos(q5))[:, None]
+    gx, gy, gz = tool
+    c5, s5 = np.cos(q5), np.sin(q5)
+    vx = _W[0] + gx  # v = w + Rx(q5) g
+    vy = (gy * c5 - gz * s5)[:, None]
+    vz = (gy * s5 + gz * c5)[:, None]
     ex, ey, ez = _E[0], _E[1] * c3, -_E[1] * s3  # Rx(q3)^T e
     A = ex * vx + ey * vy
     B = ey * vx - ex * vy
@@ -102,13 +107,15 @@ def _branches(d: np.ndarray, q3: np.ndarray, q5: np.ndarray) -> tuple[np.ndarray
     return q, valid
 
 
-def closed_form(p: np.ndarray, q3, q5, reference: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def closed_form(p: np.ndarray, q3, q5, reference: np.ndarray, tool=None) -> tuple[np.ndarray, np.ndarray]:
     """Core solver: p (N, 3), q3 and q5 scalars or (N,), reference (N, 5) -> angles (N, 5), found (N,).
 
     ``found`` marks a branch within the joint limits; the others carry best-effort angles.
+    ``tool``: the end-effector point in the r_wrist frame (default ``GRIPPER_OFFSET``).
     """
     n = len(p)
-    q, geometric = _branches(p - _S, q3, q5)
+    tool = as_tool(tool)
+    q, geometric = _branches(p - _S, q3, q5, tool)
     in_limits = np.all((q >= LOWER - _SLACK) & (q <= UPPER + _SLACK), axis=-1)
     valid = geometric & in_limits
     cost = np.where(valid, np.sum((q - reference[:, None, :]) ** 2, axis=-1), np.inf)
@@ -119,20 +126,24 @@ def closed_form(p: np.ndarray, q3, q5, reference: np.ndarray) -> tuple[np.ndarra
         # Best effort for unreachable points: every branch clipped to the limits, least residual.
         miss = ~found
         q_all = np.clip(q[miss], LOWER, UPPER)  # (m, 4, 5)
-        err_all = np.linalg.norm(fk(q_all.reshape(-1, 5)).reshape(-1, 4, 3) - p[miss, None, :], axis=-1)
+        err_all = np.linalg.norm(fk(q_all.reshape(-1, 5), tool).reshape(-1, 4, 3) - p[miss, None, :], axis=-1)
         angles[miss] = q_all[np.arange(len(q_all)), np.argmin(err_all, axis=1)]
     return angles, found
 
 
 def solve_ik_closed_form(points, *, elbow_yaw: float | None = None, wrist_yaw: float | None = None,
-                         reference=None, tolerance: float = POSITION_TOLERANCE) -> IKResult:
+                         reference=None, tolerance: float = POSITION_TOLERANCE,
+                         tool_offset=None) -> IKResult:
     """Closed-form IK with RElbowYaw and RWristYaw fixed (defaults: ``DRAWING_POSTURE``'s values).
 
-    ``points`` (N, 3) or (3,) in the torso frame (m). ``reference`` (5,) or (N, 5) picks the branch
-    (default ``DRAWING_POSTURE``). Returns an ``IKResult`` with ``iterations`` all zero; a point
-    is reachable when a branch lies within the joint limits (its residual is then ~1e-16 m).
+    ``points`` (N, 3) or (3,) in the torso frame (m): targets of the end-effector point
+    ``tool_offset`` of the r_wrist frame (default ``GRIPPER_OFFSET``, i.e. ``r_gripper``).
+    ``reference`` (5,) or (N, 5) picks the branch (default ``DRAWING_POSTURE``). Returns an
+    ``IKResult`` with ``iterations`` all zero; a point is reachable when a branch lies within the
+    joint limits (its residual is then ~1e-16 m).
     """
     p, single = as_points(points)
+    tool = as_tool(tool_offset)
     q3 = float(DRAWING_POSTURE[2] if elbow_yaw is None else elbow_yaw)
     q5 = float(DRAWING_POSTURE[4] if wrist_yaw is None else wrist_yaw)
     for k, value in ((2, q3), (4, q5)):
@@ -140,8 +151,8 @@ def solve_ik_closed_form(points, *, elbow_yaw: float | None = None, wrist_yaw: f
             raise ValueError(f"{RIGHT_ARM[k].name} = {value} is outside [{LOWER[k]}, {UPPER[k]}]")
     n = len(p)
     ref = np.broadcast_to(DRAWING_POSTURE if reference is None else np.asarray(reference, float), (n, 5))
-    angles, found = closed_form(p, q3, q5, ref)
-    error = np.linalg.norm(fk(angles) - p, axis=-1)
+    angles, found = closed_form(p, q3, q5, ref, tool)
+    error = np.linalg.norm(fk(angles, tool) - p, axis=-1)
     reachable = found & (error <= tolerance)
     iterations = np.zeros(n, dtype=int)
     if single:

@@ -26,6 +26,10 @@ one via point at a time from the previous point's solution. Here the same Newton
   re-solved warm-started from that predecessor, so the joint trajectory stays on one branch along a
   stroke, which is what the thesis's sequential warm start is for.
 
+The end effector is any fixed point of the r_wrist frame (``tool_offset``, default the contract's
+``r_gripper``, ``GRIPPER_OFFSET``): a pen tip is simply another such point, so the sketch pipeline
+solves the tip directly (FK, Jacobian and closed-form seeds all take the same offset).
+
 A point counts as reached when |FK(q) - target| <= ``tolerance`` (1e-5 m); others are returned with
 reachable=False and their residual, at the closest configuration found. The thesis's Jacobian
 (eq. 4.43) repeats the P_y row where the P_z row belongs; the Jacobian here is the analytic one.
@@ -37,7 +41,7 @@ import numpy as np
 
 from app.kinematics.closed_form import closed_form
 from app.kinematics.common import DRAWING_POSTURE, IKResult, POSITION_TOLERANCE, as_points
-from app.kinematics.fk import fk_components
+from app.kinematics.fk import as_tool, fk_components
 from app.kinematics.nao import GRIPPER_OFFSET, LOWER, RIGHT_ARM, UPPER
 
 DAMPING = 1e-6  # m, floor of lambda
@@ -85,9 +89,16 @@ JUMP_BASE = 0.05
 JUMP_PER_METRE = 60.0
 
 _SHOULDER = np.asarray(RIGHT_ARM[0].parent_offset)
-# Longest possible arm, |e| + |w + g| from the shoulder: nothing beyond it can be rescued.
-MAX_REACH = float(np.linalg.norm(RIGHT_ARM[2].parent_offset)
-                  + np.linalg.norm(np.add(RIGHT_ARM[4].parent_offset, GRIPPER_OFFSET)))
+
+
+def max_reach(tool_offset=None) -> float:
+    """Longest possible arm, |e| + |w + g| from the shoulder (w is along the forearm's x, so
+    |w + Rx(q5) g| = |w + g| for every wrist yaw): nothing beyond it can be rescued."""
+    return float(np.linalg.norm(RIGHT_ARM[2].parent_offset)
+                 + np.linalg.norm(np.add(RIGHT_ARM[4].parent_offset, as_tool(tool_offset))))
+
+
+MAX_REACH = max_reach(GRIPPER_OFFSET)
 _LO = LOWER[:, None]
 _HI = UPPER[:, None]
 
@@ -115,7 +126,8 @@ def _step(J: np.ndarray, e: np.ndarray, d: np.ndarray, w: np.ndarray, lam2: np.n
 
 def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, tolerance: float,
             max_iterations, weights: np.ndarray, posture_weights: np.ndarray = None,
-            posture_gain: float = POSTURE_GAIN) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            posture_gain: float = POSTURE_GAIN, tool: tuple[float, float, float] = as_tool(None)
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Batched iteration. target (n, 3), q0 (n, 5), posture (n, 5) -> angles, error, iterations.
 
     ``max_iterations`` may be one budget per point. A point that ends outside the tolerance but
@@ -143,7 +155,7 @@ def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, toleranc
     budget = np.broadcast_to(np.asarray(max_iterations), (n,))
     for it in range(int(budget.max()) + 1):
         qa = q[:, active]
-        (px, py, pz), Jl = fk_components(*qa)
+        (px, py, pz), Jl = fk_components(*qa, tool=tool)
         e = tgt[:, active] - np.stack([px, py, pz])
         e2 = np.einsum("in,in->n", e, e)
         prev = e2_acc[active]
@@ -214,6 +226,7 @@ def _newton(target: np.ndarray, q0: np.ndarray, posture: np.ndarray, *, toleranc
 
 
 def _closed_form_seeds(points: np.ndarray, posture: np.ndarray, yaw_pairs: np.ndarray | None = None,
+                       tool: tuple[float, float, float] = as_tool(None),
                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Closed-form solutions at every yaw pair, (m, k, 2) or (k, 2) (default ``SEED_YAWS``).
 
@@ -225,8 +238,8 @@ def _closed_form_seeds(points: np.ndarray, posture: np.ndarray, yaw_pairs: np.nd
     k = pairs.shape[1]
     p = np.repeat(points, k, axis=0)
     yaws = np.clip(pairs.reshape(-1, 2), LOWER[[2, 4]], UPPER[[2, 4]])
-    angles, found = closed_form(p, yaws[:, 0], yaws[:, 1], np.repeat(posture, k, axis=0))
-    (px, py, pz), _ = fk_components(*angles.T, jacobian=False)
+    angles, found = closed_form(p, yaws[:, 0], yaws[:, 1], np.repeat(posture, k, axis=0), tool)
+    (px, py, pz), _ = fk_components(*angles.T, jacobian=False, tool=tool)
     error = np.sqrt((px - p[:, 0]) ** 2 + (py - p[:, 1]) ** 2 + (pz - p[:, 2]) ** 2)
     return angles.reshape(m, k, 5), found.reshape(m, k), error.reshape(m, k)
 
@@ -237,26 +250,26 @@ def _nearest(angles: np.ndarray, usable: np.ndarray, posture: np.ndarray) -> np.
     return angles[np.arange(len(angles)), np.argmin(dist, axis=1)]
 
 
-def _default_seeds(points: np.ndarray, posture: np.ndarray) -> np.ndarray:
+def _default_seeds(points: np.ndarray, posture: np.ndarray, tool: tuple[float, float, float]) -> np.ndarray:
     """Closed form at the posture's yaws; where that misses, the exact one of another yaw pair."""
     q3 = np.clip(posture[:, 2], LOWER[2], UPPER[2])
     q5 = np.clip(posture[:, 4], LOWER[4], UPPER[4])
-    seeds, found = closed_form(points, q3, q5, posture)
+    seeds, found = closed_form(points, q3, q5, posture, tool)
     miss = np.flatnonzero(~found)
     if len(miss):
         near = posture[miss][:, None, [2, 4]] + NEAR_YAW_OFFSETS  # (m, k, 2)
-        cand, exact, _ = _closed_form_seeds(points[miss], posture[miss], near)
+        cand, exact, _ = _closed_form_seeds(points[miss], posture[miss], near, tool)
         some = exact.any(axis=1)
         seeds[miss[some]] = _nearest(cand[some], exact[some], posture[miss[some]])
     return seeds
 
 
-def _solve(points, seeds, posture, tolerance, max_iterations, weights, posture_weights):
+def _solve(points, seeds, posture, tolerance, max_iterations, weights, posture_weights, tool):
     """Posture-regularised pass from ``seeds``; points it misses get a multi-start rescue."""
     kw = dict(tolerance=tolerance, max_iterations=max_iterations, weights=weights,
-              posture_weights=posture_weights)
+              posture_weights=posture_weights, tool=tool)
     q, err, iters = _newton(points, seeds, posture, **kw)
-    beyond = np.linalg.norm(points - _SHOULDER, axis=1) > MAX_REACH + tolerance
+    beyond = np.linalg.norm(points - _SHOULDER, axis=1) > max_reach(tool) + tolerance
     miss = np.flatnonzero((err > tolerance) & ~beyond)
     if len(miss) and np.all(weights > 0):  # the rescue's seeds would move a frozen joint
         q[miss], err[miss], extra = _rescue(points[miss], q[miss], err[miss], posture[miss], **kw)
@@ -273,7 +286,7 @@ def _rescue(points, q, err, posture, **kw):
     """
     q, err = q.copy(), err.copy()
     extra = np.zeros(len(points), dtype=int)
-    cand, exact, cand_err = _closed_form_seeds(points, posture)
+    cand, exact, cand_err = _closed_form_seeds(points, posture, tool=kw["tool"])
     has_exact = exact.any(axis=1)
     i = np.flatnonzero(has_exact)
     if len(i):
@@ -299,10 +312,13 @@ def _rescue(points, q, err, posture, **kw):
     return q, err, extra
 
 
-def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None, posture_weights=None,
-             tolerance: float = POSITION_TOLERANCE, max_iterations: int = MAX_ITERATIONS,
-             weights=None) -> IKResult:
-    """Joint angles putting ``r_gripper`` on each of ``points`` (N, 3) or (3,), torso frame, metres.
+def solve_ik(points, *, tool_offset=None, seed=None, warm_start: bool = True, posture=None,
+             posture_weights=None, tolerance: float = POSITION_TOLERANCE,
+             max_iterations: int = MAX_ITERATIONS, weights=None) -> IKResult:
+    """Joint angles putting the end effector on each of ``points`` (N, 3) or (3,), torso frame, metres.
+
+    tool_offset: (3,) the end-effector point in the r_wrist frame (m); default ``GRIPPER_OFFSET``,
+        i.e. ``r_gripper`` (the HTTP API's point). A pen tip is GRIPPER_OFFSET plus the pen.
 
     seed: (5,) the arm's current posture, used as the first point's start (with ``warm_start``) or
         every point's start (without); (N, 5) one start per point. Default: the closed-form
@@ -317,6 +333,7 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None, postur
     Returns an ``IKResult``; ``iterations`` counts every iteration spent on a point, rescue included.
     """
     p, single = as_points(points)
+    tool = as_tool(tool_offset)
     n = len(p)
     if n == 0:
         return IKResult(np.empty((0, 5)), np.empty(0), np.empty(0, dtype=bool), np.empty(0, dtype=int))
@@ -328,7 +345,7 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None, postur
             raise ValueError(f"{name} must be 5 non-negative numbers")
 
     if seed is None or (warm_start and np.shape(seed) == (5,)):
-        start = _default_seeds(p, rest)
+        start = _default_seeds(p, rest, tool)
     else:
         start = np.empty((n, 5))
     if seed is not None:
@@ -340,9 +357,9 @@ def solve_ik(points, *, seed=None, warm_start: bool = True, posture=None, postur
         else:
             raise ValueError(f"seed must have shape (5,) or ({n}, 5), got {s.shape}")
 
-    q, err, iters = _solve(p, start, rest, tolerance, max_iterations, w, pw)
+    q, err, iters = _solve(p, start, rest, tolerance, max_iterations, w, pw, tool)
     if warm_start and n > 1:
-        q, err, iters = _keep_continuity(p, q, err, iters, rest, (tolerance, max_iterations, w, pw))
+        q, err, iters = _keep_continuity(p, q, err, iters, rest, (tolerance, max_iterations, w, pw, tool))
     reachable = err <= tolerance
     if single:
         return IKResult(q[0], err[0], reachable[0], iters[0])

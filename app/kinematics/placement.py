@@ -17,8 +17,13 @@ Scanning table heights with ``place_drawing`` (z -6..+4 cm, 5 mm grid) the large
 of the body grows from 7.6 cm (z = -6 cm) to 10.5 cm at z = -2 cm, where it presses against the
 body clearance, and shrinks again above: 9.3 cm at z = 0 (x 9.7-19.0, y -14.3..-5.0 cm), 8.3 cm at
 z = +4 cm. z = 0 is kept: nearly as large, clear of the body, and where the thesis's points are.
-A pen sticking out of the hand is the sketch pipeline's business: it must
-move the board plane by the pen's offset before calling this module.
+Tools. By default the end effector is ``r_gripper``; ``tool_offset`` (a point of the r_wrist frame)
+makes it any other point of the hand, e.g. a pen tip (app/simulation/mjcf.Pen.tool_offset), and
+``posture`` the numeric IK's null-space target for it. With ``tool_axis`` (a direction of the
+r_wrist frame, the pen's) and ``max_tilt`` (rad) a board point counts as reachable only if the IK
+answer holds that axis within ``max_tilt`` of the board's inward normal: a pen near vertical to
+the paper. The tilt is that of the IK's own answer (the posture decides it), not the least tilt
+the arm could manage there.
 
 Self-collision is not modelled: only gripper points closer to the body than ``clearance`` (torso
 x < 7 cm; NAO's chest front is at about x = 5.5 cm) are excluded from the reachable region.
@@ -32,7 +37,8 @@ from functools import lru_cache
 import numpy as np
 
 from app.kinematics.common import POSITION_TOLERANCE
-from app.kinematics.ik import MAX_REACH, solve_ik
+from app.kinematics.fk import as_tool, link_frames
+from app.kinematics.ik import max_reach, solve_ik
 from app.kinematics.nao import RIGHT_ARM
 
 BODY_CLEARANCE = 0.07  # m, smallest torso-frame x a drawing point may have
@@ -103,6 +109,22 @@ class Region:
     v: np.ndarray
     mask: np.ndarray
     step: float
+    # Tool tilt (rad) from the board's inward normal at each IK-reached node (NaN elsewhere, and
+    # everywhere when no tool_axis was given).
+    tilt: np.ndarray | None = None
+
+
+def tool_tilt(angles, board: Board, tool_axis) -> np.ndarray:
+    """Angle (rad) between ``tool_axis`` (r_wrist frame) and the board's inward normal: (N, 5) -> (N,)."""
+    axis = np.asarray(tool_axis, dtype=float)
+    axis = axis / np.linalg.norm(axis)
+    rotation = link_frames(np.atleast_2d(angles))[:, 4, :3, :3]
+    return np.arccos(np.clip((rotation @ axis) @ -board.normal, -1.0, 1.0))
+
+
+def _key(value) -> tuple[float, ...] | None:
+    """A hashable form of an optional array argument (for the region cache)."""
+    return None if value is None else tuple(float(c) for c in np.asarray(value, dtype=float).ravel())
 
 
 @dataclass(frozen=True)
@@ -139,31 +161,50 @@ class Placement:
 
 
 def reachable_region(board: Board = DEFAULT_BOARD, *, step: float = GRID_STEP,
-                     clearance: float = BODY_CLEARANCE, tolerance: float = POSITION_TOLERANCE) -> Region:
+                     clearance: float = BODY_CLEARANCE, tolerance: float = POSITION_TOLERANCE,
+                     tool_offset=None, posture=None, tool_axis=None, max_tilt: float | None = None) -> Region:
     """Grid of board points the numeric IK reaches (and that keep ``clearance`` from the body).
 
-    The grid covers the board's intersection with the arm's reach sphere; cached per board.
+    tool_offset / posture: the end effector (r_wrist frame, default ``r_gripper``) and the IK's
+    null-space posture (default ``DRAWING_POSTURE``). tool_axis / max_tilt: also require the tool
+    axis within ``max_tilt`` rad of the board's inward normal (module docstring).
+    The grid covers the board's intersection with the arm's reach sphere; cached per arguments.
     """
-    return _region(board, float(step), float(clearance), float(tolerance))
+    if max_tilt is not None and tool_axis is None:
+        raise ValueError("max_tilt needs a tool_axis")
+    return _region(board, float(step), float(clearance), float(tolerance), as_tool(tool_offset),
+                   _key(posture), _key(tool_axis), None if max_tilt is None else float(max_tilt))
 
 
 @lru_cache(maxsize=16)
-def _region(board: Board, step: float, clearance: float, tolerance: float) -> Region:
+def _region(board: Board, step: float, clearance: float, tolerance: float, tool: tuple[float, float, float],
+            posture: tuple[float, ...] | None, tool_axis: tuple[float, ...] | None,
+            max_tilt: float | None) -> Region:
+    reach = max_reach(tool)
     centre = board.to_board(_SHOULDER)[0]
     height = float((_SHOULDER - np.asarray(board.origin)) @ board.normal)
-    if abs(height) >= MAX_REACH:
+    if abs(height) >= reach:
         raise ValueError(f"the board plane is {abs(height):.3f} m from the shoulder, beyond the arm's reach")
-    radius = np.sqrt(MAX_REACH**2 - height**2)
+    radius = np.sqrt(reach**2 - height**2)
     u = centre[0] + np.arange(-radius, radius + step / 2, step)
     v = centre[1] + np.arange(-radius, radius + step / 2, step)
     U, V = np.meshgrid(u, v, indexing="ij")
     uv = np.stack([U.ravel(), V.ravel()], axis=1)
     points = board.to_torso(uv)
-    candidate = (np.linalg.norm(points - _SHOULDER, axis=1) <= MAX_REACH) & (points[:, 0] >= clearance)
+    candidate = (np.linalg.norm(points - _SHOULDER, axis=1) <= reach) & (points[:, 0] >= clearance)
     mask = np.zeros(len(points), dtype=bool)
+    tilt = np.full(len(points), np.nan)
     if candidate.any():
-        mask[candidate] = solve_ik(points[candidate], warm_start=False, tolerance=tolerance).reachable
-    return Region(u, v, mask.reshape(U.shape), step)
+        r = solve_ik(points[candidate], tool_offset=tool, posture=posture, warm_start=False,
+                     tolerance=tolerance)
+        ok = r.reachable
+        if tool_axis is not None:
+            t = tool_tilt(r.angles, board, tool_axis)
+            tilt[np.flatnonzero(candidate)[ok]] = t[ok]
+            if max_tilt is not None:
+                ok = ok & (t <= max_tilt)
+        mask[candidate] = ok
+    return Region(u, v, mask.reshape(U.shape), step, tilt.reshape(U.shape))
 
 
 def _windows(bad_sum: np.ndarray, a: int, b: int) -> np.ndarray:
@@ -210,11 +251,14 @@ def _best_window(mask: np.ndarray, width: float, height: float, step: float, mar
 
 
 def place_drawing(drawing, *, board: Board = DEFAULT_BOARD, margin: float = 0.0, step: float = GRID_STEP,
-                  clearance: float = BODY_CLEARANCE, tolerance: float = POSITION_TOLERANCE) -> Placement:
+                  clearance: float = BODY_CLEARANCE, tolerance: float = POSITION_TOLERANCE,
+                  tool_offset=None, posture=None, tool_axis=None, max_tilt: float | None = None) -> Placement:
     """Largest placement of a drawing on ``board`` that the numeric IK reaches everywhere.
 
     drawing: (width, height) of its extent in drawing units, or its points (N, 2).
     margin: metres kept free around the drawing (inside the reachable region).
+    tool_offset, posture, tool_axis, max_tilt: as for ``reachable_region`` (the pen tip and its
+    tilt limit, if given, hold on the margin ring too).
     The grid answer is refined by bisection on the scale (about the same centre) with the numeric
     IK on the extent sampled every ``step``, then confirmed on a finer sample (step / 2, plus the
     drawing's own points), shrinking until it passes. Raises ValueError if nothing fits.
@@ -229,7 +273,8 @@ def place_drawing(drawing, *, board: Board = DEFAULT_BOARD, margin: float = 0.0,
     if np.any(extent < 0) or not np.all(np.isfinite(extent)) or extent.max() <= 0:
         raise ValueError("the drawing's extent must be positive")
 
-    region = reachable_region(board, step=step, clearance=clearance, tolerance=tolerance)
+    tool = dict(tool_offset=tool_offset, posture=posture, tool_axis=tool_axis, max_tilt=max_tilt)
+    region = reachable_region(board, step=step, clearance=clearance, tolerance=tolerance, **tool)
     best = _best_window(region.mask, extent[0], extent[1], step, margin)
     if best is None:
         raise ValueError("no part of the board is reachable")
@@ -247,7 +292,10 @@ def place_drawing(drawing, *, board: Board = DEFAULT_BOARD, margin: float = 0.0,
             probe = np.concatenate([probe, pl.to_board(own)])
         torso = board.to_torso(probe)
         ok = torso[:, 0] >= clearance - 1e-12
-        ok &= solve_ik(torso, warm_start=False, tolerance=tolerance).reachable
+        r = solve_ik(torso, tool_offset=tool_offset, posture=posture, warm_start=False, tolerance=tolerance)
+        ok &= r.reachable
+        if max_tilt is not None:
+            ok &= tool_tilt(r.angles, board, tool_axis) <= max_tilt
         return bool(ok.all()), len(probe)
 
     # Grow past the grid's quantisation by bisection on a coarse probe (spacing = step) ...
