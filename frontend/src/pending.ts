@@ -13,86 +13,30 @@ async function request<T>(method: "GET" | "POST", url: string, body?: unknown): 
 }
 
 
-// --- search (POST /api/search, POST /api/cases/{id}/search) --------------------------------------
-
-export interface SearchMethod {
-  name: string;
-  description: string;
-}
-
-export interface PhotoRef {
-  id: number;
-  url: string;
-}
-
-export interface MatchPerson {
-  id: number;
-  external_id: string;
-  photos?: PhotoRef[];
-  [attribute: string]: unknown;
-}
-
-export interface SearchResult {
-  rank: number;
-  score: number;
-  person: MatchPerson;
-  explanation: Record<string, unknown>;
-}
-
-export interface SearchOut {
-  method: string;
-  disclaimer?: string;
-  search_id?: number | string;
-  results: SearchResult[];
-  stats?: Record<string, unknown>;
-}
-
-export interface SearchIn {
-  description?: Record<string, unknown>;
-  descriptions?: Record<string, unknown>[];
-  method: string;
-  limit: number;
-  trusted?: string[];
-  threshold?: number;
-  confidences?: Record<string, string> | Record<string, string>[];
-}
-
-export interface SavedSearch {
-  id: number | string;
-  method: string;
-  created_at?: string;
-  created_by?: string;
-  statement_ids?: number[];
-  result_count?: number;
-  [key: string]: unknown;
-}
-
-export const listSearchMethods = () => request<SearchMethod[]>("GET", "/api/search/methods");
-export const runSearch = (body: SearchIn) => request<SearchOut>("POST", "/api/search", body);
-export const runCaseSearch = (caseId: number, body: { method: string; limit: number; statement_ids?: number[] }) =>
-  request<SearchOut>("POST", `/api/cases/${caseId}/search`, body);
-export const listCaseSearches = (caseId: number) => request<SavedSearch[]>("GET", `/api/cases/${caseId}/searches`);
-
 // --- sketches -----------------------------------------------------------------------------------
 
 export type SketchStatus = "queued" | "running" | "done" | "failed" | "cancelled";
 
 export interface SketchOut {
-  id: number | string;
+  id: number;
+  kind?: "description" | "photo";
   status: SketchStatus;
+  stage?: string;
   progress?: number;
-  stage?: string | null;
   error?: string | null;
   metrics?: Record<string, unknown>;
-  files?: string[];
+  description?: Record<string, unknown>;
   case_id?: number | null;
   statement_id?: number | null;
-  created_at?: string;
+  attempts?: number;
+  files?: string[];
   created_by?: string;
-  source?: string;
+  created_at?: string;
+  started_at?: string | null;
+  finished_at?: string | null;
 }
 
-export const createSketch = (body: { description: Record<string, unknown>; case_id?: number; statement_id?: number }) =>
+export const createSketch = (body: { description?: Record<string, unknown>; case_id?: number; statement_id?: number }) =>
   request<SketchOut>("POST", "/api/sketches", body);
 
 export async function createSketchFromPhoto(photo: File, caseId?: number): Promise<SketchOut> {

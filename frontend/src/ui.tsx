@@ -38,8 +38,9 @@ export function PageTitle({ children, actions }: { children: ReactNode; actions?
   const text = typeof children === "string" ? children : "";
   useEffect(() => {
     if (text) document.title = `${text} · Eyewitness console`;
-    ref.current?.focus({ preventScroll: true });
   }, [text]);
+  // Focus once, when the page opens (not when the title text changes while someone types).
+  useEffect(() => ref.current?.focus({ preventScroll: true }), []);
   return (
     <div className="page-title">
       <h1 tabIndex={-1} ref={ref}>

@@ -163,7 +163,11 @@ export function valueLabel(vocabulary: Vocabulary, key: string, value: unknown):
   if (value === null || value === undefined || value === "") return "unknown";
   const attribute = vocabulary.attributes.find((a) => a.key === key);
   if (!attribute) return String(value);
-  if (attribute.kind === "interval") return `${value} ${attribute.unit ?? ""}`.trim();
+  if (attribute.kind === "interval") {
+    const n = Number(value);
+    const shown = Number.isFinite(n) ? String(Math.round(n * 10) / 10) : String(value);
+    return `${shown} ${attribute.unit ?? ""}`.trim();
+  }
   const found = attribute.values.find((v) => String(v.code) === String(value));
   if (!found) return String(value);
   return typeof found.code === "number" ? `${found.label} (${found.code})` : found.label;

@@ -6,7 +6,6 @@ a new browser context (its own cookies) and leaves screenshots in test-artifacts
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import socket
@@ -14,58 +13,13 @@ import subprocess
 import sys
 import tempfile
 import time
-import urllib.error
 import urllib.request
 from collections.abc import Iterator
-from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-DIST = ROOT / "frontend" / "dist"
-AXE = ROOT / "frontend" / "node_modules" / "axe-core" / "axe.min.js"
-SCREENSHOTS = ROOT / "test-artifacts" / "screenshots"
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--disable-quic"]
-PASSWORD = "e2e-password-0123"
-TABLET = {"width": 768, "height": 1024}
-DESKTOP = {"width": 1280, "height": 900}
-
-
-@dataclass
-class Server:
-    url: str
-    data_dir: Path
-    process: subprocess.Popen
-
-    def api(self, method: str, path: str, body: object | None = None, *, token: str | None = None,
-            content_type: str = "application/json") -> tuple[int, object]:
-        """A direct API call (test set-up only; the tests themselves go through the browser)."""
-        data = None
-        headers = {"Accept": "application/json"}
-        if body is not None:
-            data = body.encode() if isinstance(body, str) else json.dumps(body).encode()
-            headers["Content-Type"] = content_type
-        if token:
-            headers["Authorization"] = f"Bearer {token}"
-        request = urllib.request.Request(self.url + path, data=data, method=method, headers=headers)
-        try:
-            with urllib.request.urlopen(request, timeout=30) as response:
-                raw = response.read()
-                return response.status, json.loads(raw) if raw else None
-        except urllib.error.HTTPError as error:
-            raw = error.read()
-            return error.code, json.loads(raw) if raw else None
-
-    def token(self, username: str) -> str:
-        request = urllib.request.Request(
-            self.url + "/api/auth/token", method="POST",
-            data=f"username={username}&password={PASSWORD}".encode(),
-            headers={"Content-Type": "application/x-www-form-urlencoded"})
-        with urllib.request.urlopen(request, timeout=30) as response:
-            return json.loads(response.read())["access_token"]
+from tests.e2e.support import AXE, CHROMIUM, CHROMIUM_ARGS, DESKTOP, DIST, PASSWORD, ROOT, TABLET, Server
 
 
 def _free_port() -> int:
@@ -143,6 +97,10 @@ def _new_page(browser, server: Server, viewport: dict):
     page.console_errors = []  # type: ignore[attr-defined]
     page.on("console", lambda m: m.type == "error" and page.console_errors.append(m.text))  # type: ignore[attr-defined]
     page.on("pageerror", lambda e: page.console_errors.append(str(e)))  # type: ignore[attr-defined]
+    # Failed API answers, for the failure message of a test that meets one it did not expect.
+    page.http_errors = []  # type: ignore[attr-defined]
+    page.on("response", lambda r: r.status >= 400 and page.http_errors.append(  # type: ignore[attr-defined]
+        f"{r.request.method} {r.url} -> {r.status}"))
     return context, page
 
 
@@ -165,10 +123,3 @@ def axe_source() -> str:
     if not AXE.is_file():
         pytest.fail("frontend/node_modules/axe-core is missing: run `npm ci` in frontend/ (make test does it)")
     return AXE.read_text()
-
-
-def screenshot(page, name: str) -> Path:
-    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    path = SCREENSHOTS / f"{name}.png"
-    page.screenshot(path=str(path), full_page=True)
-    return path

@@ -109,6 +109,7 @@ export function DialoguePage({ caseId }: { caseId: number }) {
       if (restored) {
         reset(restored);
         setResumedAt(draft!.updated_at);
+        setSave({ state: "saved", at: draft!.updated_at });
       } else reset(initialState(nextWitnessLabel(statements)));
     })().catch((error) => live && setLoadError(error));
     return () => {

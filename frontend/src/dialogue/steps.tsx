@@ -1,5 +1,5 @@
 // The dialogue's other steps: who the witness is, free recall, how the person was seen, and the review.
-import { type FormEvent, useEffect, useRef, useState } from "react";
+import { type FormEvent, type KeyboardEvent, useEffect, useRef, useState } from "react";
 import { call } from "../api";
 import { compositeSvg } from "../client/sdk.gen";
 import { canListen, listenOnce } from "../speech";
@@ -37,6 +37,15 @@ function Nav({ onBack, nextLabel, disabled }: { onBack?: () => void; nextLabel: 
       </button>
     </div>
   );
+}
+
+/** Enter on a radio button answers the step, as Enter in a text field does. */
+function submitOnEnterInRadio(event: KeyboardEvent<HTMLFormElement>) {
+  const target = event.target as HTMLElement;
+  if (event.key === "Enter" && target instanceof HTMLInputElement && target.type === "radio") {
+    event.preventDefault();
+    event.currentTarget.requestSubmit();
+  }
 }
 
 export function WitnessStep({ state, update, onNext, nextLabel }: StepProps) {
@@ -129,7 +138,7 @@ export function ConditionStep({ state, update, onNext, onBack, nextLabel }: Step
   return (
     <div className="step">
       <Robot sayKey={`condition-${asked}`} says={asked ? `Please choose one: in view, or from memory. ${question}` : question} />
-      <form onSubmit={submit}>
+      <form onSubmit={submit} onKeyDown={submitOnEnterInRadio}>
         <h2 className="question">Viewing condition</h2>
         <fieldset className="condition">
           <legend>How the witness describes the person</legend>

@@ -1,8 +1,8 @@
 import { type FormEvent, useState } from "react";
 import { call, isMissingEndpoint } from "../api";
 import type { StatementOut } from "../client/types.gen";
-import { getCase, getDraft, listStatements, updateCase } from "../client/sdk.gen";
-import { createSketch, createSketchFromPhoto, listCaseSearches, listSketches } from "../pending";
+import { getCase, getDraft, listCaseSearches, listStatements, updateCase } from "../client/sdk.gen";
+import { createSketch, createSketchFromPhoto, listSketches } from "../pending";
 import { Link, navigate } from "../router";
 import { ErrorMessage, formatDate, Loading, PageTitle, useAsync } from "../ui";
 import { dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
@@ -91,7 +91,7 @@ function StatementCard({ statement, caseId, all }: { statement: StatementOut; ca
     setBusy(true);
     setError(null);
     try {
-      const job = await createSketch({ description: statement.description, case_id: caseId, statement_id: statement.id });
+      const job = await createSketch({ case_id: caseId, statement_id: statement.id });
       navigate(`/sketches/${job.id}`);
     } catch (err) {
       setError(err);
@@ -137,7 +137,7 @@ function StatementCard({ statement, caseId, all }: { statement: StatementOut; ca
 }
 
 function CaseSearches({ caseId }: { caseId: number }) {
-  const searches = useAsync(() => listCaseSearches(caseId), [caseId]);
+  const searches = useAsync(() => call(listCaseSearches({ path: { case_id: caseId } })), [caseId]);
   const missing = isMissingEndpoint(searches.error);
   return (
     <>
@@ -153,7 +153,9 @@ function CaseSearches({ caseId }: { caseId: number }) {
                 <th scope="col">When</th>
                 <th scope="col">Method</th>
                 <th scope="col">By</th>
+                <th scope="col">Statements</th>
                 <th scope="col">Possible matches</th>
+                <th scope="col">Ranked first</th>
               </tr>
             </thead>
             <tbody>
@@ -161,8 +163,10 @@ function CaseSearches({ caseId }: { caseId: number }) {
                 <tr key={String(s.id)}>
                   <td>{formatDate(s.created_at)}</td>
                   <td>{s.method}</td>
-                  <td>{s.created_by ?? ""}</td>
-                  <td>{s.result_count ?? (Array.isArray(s.results) ? s.results.length : "")}</td>
+                  <td>{s.created_by}</td>
+                  <td>{s.statement_ids.length || "description"}</td>
+                  <td>{s.results.length}</td>
+                  <td>{String(s.results[0]?.external_id ?? "–")}</td>
                 </tr>
               ))}
             </tbody>
@@ -207,6 +211,7 @@ function CaseSketches({ caseId }: { caseId: number }) {
           ))}
         </ul>
       ) : null}
+      {missing ? null : (
       <form className="inline-form" onSubmit={upload}>
         <label>
           Sketch from a photo
@@ -216,6 +221,7 @@ function CaseSketches({ caseId }: { caseId: number }) {
           {busy ? "Uploading…" : "Start sketch"}
         </button>
       </form>
+      )}
       <ErrorMessage error={error} title="The sketch could not start" />
     </>
   );

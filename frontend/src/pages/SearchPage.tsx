@@ -2,25 +2,18 @@
 // search run again without taking the statement again (the thesis's refinement loop).
 import { type FormEvent, useEffect, useMemo, useState } from "react";
 import { call, isMissingEndpoint } from "../api";
-import type { StatementOut } from "../client/types.gen";
-import { getCase, listStatements } from "../client/sdk.gen";
+import type { CaseSearchIn, SearchIn, SearchOut, SearchResult, StatementOut } from "../client/types.gen";
+import { getCase, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
 import { CONFIDENCE_LABELS } from "../dialogue/state";
-import {
-  createSketch,
-  listSearchMethods,
-  personComposite,
-  runCaseSearch,
-  runSearch,
-  type SearchOut,
-  type SearchResult,
-} from "../pending";
+import { createSketch, personComposite } from "../pending";
 import { Link, navigate, useLocation } from "../router";
 import { ErrorMessage, Loading, PageTitle, useAsync } from "../ui";
 import { type Attribute, type Choice, choiceOf, choicesFor, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
 
 const PAGE_SIZES = [10, 20, 30];
 const FETCH_LIMIT = 100;
-const DEFAULT_DISCLAIMER = "These are possible matches for an investigator to review, not identifications.";
+const DEFAULT_DISCLAIMER = "Possible matches are leads for an investigator to check; they say nothing certain about anyone.";
+const PREFERRED_METHOD = "witness_model";
 
 type Description = Record<string, unknown>;
 
@@ -29,7 +22,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
   const { vocabulary, pictures } = useVocabulary();
   const theCase = useAsync(() => call(getCase({ path: { case_id: caseId } })), [caseId]);
   const statements = useAsync(() => call(listStatements({ path: { case_id: caseId }, query: { current_only: true } })), [caseId]);
-  const methods = useAsync(() => listSearchMethods(), []);
+  const methods = useAsync(() => call(listSearchMethods()), []);
   const wanted = query.get("statement");
 
   const [selected, setSelected] = useState<number[] | null>(null);
@@ -50,7 +43,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
     setSelected(one ? [one.id] : current.map((s) => s.id));
   }, [statements.data, current, wanted, selected]);
   useEffect(() => {
-    if (!method && methods.data?.length) setMethod(methods.data.find((m) => m.name === "query")?.name ?? methods.data[0].name);
+    if (!method && methods.data?.length) setMethod(methods.data.find((m) => m.name === PREFERRED_METHOD)?.name ?? methods.data[0].name);
   }, [methods.data, method]);
 
   const attributes = dialogueAttributes(vocabulary);
@@ -64,21 +57,28 @@ export function SearchPage({ caseId }: { caseId: number }) {
     setBusy(true);
     setError(null);
     try {
+      const trusted = trustedOnly
+        ? attributes.filter((a) => chosen.every((s) => (s.confidences[a.key] ?? "sure") === "sure")).map((a) => a.key)
+        : undefined;
+      const edited = chosen.filter((s) => Object.keys(edits[s.id] ?? {}).length > 0);
       let out: SearchOut;
-      if (!changed && !trustedOnly) {
-        out = await runCaseSearch(caseId, { method, limit: FETCH_LIMIT, statement_ids: chosen.map((s) => s.id) });
+      if (edited.length === 0 || chosen.length === 1) {
+        // The case's own statements; a change to one statement's answers rides along as overrides.
+        const body: CaseSearchIn = { method: method as CaseSearchIn["method"], limit: FETCH_LIMIT, statement_ids: chosen.map((s) => s.id) };
+        if (trusted) body.trusted = trusted;
+        if (edited.length) body.overrides = edits[chosen[0].id];
+        out = await call(searchCase({ path: { case_id: caseId }, body }));
       } else {
-        const descriptions = chosen.map(described);
-        const confidences = chosen.map((s) => s.confidences as Record<string, string>);
-        const trusted = trustedOnly
-          ? attributes.filter((a) => chosen.every((s) => (s.confidences[a.key] ?? "sure") === "sure")).map((a) => a.key)
-          : undefined;
-        out = await runSearch({
-          ...(descriptions.length === 1 ? { description: descriptions[0], confidences: confidences[0] } : { descriptions, confidences }),
-          method,
+        // Several witnesses with changed answers: each statement's description as changed, fused.
+        const body: SearchIn = {
+          descriptions: chosen.map(described) as SearchIn["descriptions"],
+          confidences: chosen.map((s) => s.confidences as Record<string, "sure" | "unsure" | "unknown">),
+          method: method as SearchIn["method"],
           limit: FETCH_LIMIT,
-          ...(trusted ? { trusted } : {}),
-        });
+          case_id: caseId,
+        };
+        if (trusted) body.trusted = trusted;
+        out = await call(searchDescriptions({ body }));
       }
       setResult(out);
       setRefined(changed);
@@ -337,7 +337,7 @@ function short(value: unknown): string {
 
 function MatchCard({ result }: { result: SearchResult }) {
   const { vocabulary } = useVocabulary();
-  const person = result.person;
+  const person = result.person as SearchResult["person"] & Record<string, unknown>;
   const photo = person.photos?.[0]?.url;
   const [pictureFailed, setPictureFailed] = useState(false);
   return (
@@ -360,7 +360,7 @@ function MatchCard({ result }: { result: SearchResult }) {
         <h3>
           <span className="rank">#{result.rank}</span> {person.external_id}
           <span className="score" title="score of the method, 0 to 1">
-            score {result.score.toFixed(3)}
+            score {formatScore(result.score)}
           </span>
         </h3>
         <p className="record-line">
@@ -396,7 +396,7 @@ function Explanation({ explanation, heading }: { explanation: Record<string, unk
         return (
           <p key={key} className={key}>
             <strong>{key === "agreed" ? "Agreed" : "Disagreed"}:</strong>{" "}
-            {list.length ? list.map((k) => answerVsRecord(vocabulary, String(k), contributions)).join(", ") : "none"}
+            {list.length ? list.map((k) => answerVsRecord(vocabulary, String(k), key === "agreed", contributions)).join(", ") : "none"}
           </p>
         );
       })}
@@ -440,11 +440,19 @@ function Explanation({ explanation, heading }: { explanation: Record<string, unk
   );
 }
 
-function answerVsRecord(vocabulary: Vocabulary, key: string, contributions?: Record<string, unknown>): string {
+function answerVsRecord(vocabulary: Vocabulary, key: string, agreed: boolean, contributions?: Record<string, unknown>): string {
   const c = contributions?.[key] as { answer?: unknown; record?: unknown } | undefined;
   const label = labelOf(vocabulary, key);
-  if (c && typeof c === "object" && "record" in c) {
-    return `${label} (said ${valueLabel(vocabulary, key, c.answer)}, record ${valueLabel(vocabulary, key, c.record)})`;
-  }
-  return label;
+  if (!c || typeof c !== "object" || !("record" in c)) return label;
+  const answers = [...new Set((Array.isArray(c.answer) ? c.answer : [c.answer]).map((a) => valueLabel(vocabulary, key, a)))];
+  const record = valueLabel(vocabulary, key, c.record);
+  if (agreed && answers.length === 1 && answers[0] === record) return `${label} (${record})`;
+  return `${label} (said ${answers.join(" / ")}; record ${record})`;
+}
+
+/** Scores span several orders of magnitude for a posterior; three decimals would show them all as 0. */
+export function formatScore(score: number): string {
+  if (score === 0) return "0";
+  if (Math.abs(score) >= 0.01) return score.toFixed(3);
+  return score.toExponential(1);
 }

@@ -75,6 +75,10 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
           <span className={`badge ${job.status}`}>{job.status}</span> {job.stage ? <span>{job.stage}</span> : null}{" "}
           {job.created_at ? <span className="muted">started {formatDate(job.created_at)}</span> : null}
         </p>
+        <p className="muted">
+          {job.kind === "photo" ? "Drawn from an uploaded photo." : job.statement_id ? `Drawn from statement ${job.statement_id}.` : "Drawn from a description."}
+          {job.attempts && job.attempts > 1 ? ` Attempt ${job.attempts}.` : ""}
+        </p>
         {active ? (
           <label className="progress">
             Progress {Math.round((job.progress ?? 0) * 100)}%
@@ -106,7 +110,7 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
             {has("drawing.svg") ? (
               <figure className="card">
                 <img src={sketchFile(job.id, "drawing.svg")} alt="The drawing the simulated NAO arm made with its pen" width={300} height={390} />
-                <figcaption>What the arm drew</figcaption>
+                <figcaption>What the arm drew (the whole board, true to scale)</figcaption>
               </figure>
             ) : null}
             {has("strokes.svg") ? (
@@ -140,24 +144,62 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
   );
 }
 
+const CONTRACT_FIRST = ["strokes", "pen_down_mm", "pen_up_mm", "ik_max_error_mm", "trace_mean_error_mm", "trace_max_error_mm", "draw_time_s"];
+
 function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
   if (!metrics || !Object.keys(metrics).length) return null;
+  const keys = Object.keys(metrics).sort((a, b) => rank(a) - rank(b));
+  const simple = keys.filter((k) => typeof metrics[k] !== "object" || metrics[k] === null);
+  const nested = keys.filter((k) => !simple.includes(k));
   return (
     <div className="card">
       <h2>Figures</h2>
-      <table className="metrics">
-        <tbody>
-          {Object.entries(metrics).map(([k, v]) => (
-            <tr key={k}>
-              <th scope="row">{k.replace(/_/g, " ")}</th>
-              <td>
-                {typeof v === "number" ? (Number.isInteger(v) ? v : v.toFixed(2)) : typeof v === "object" ? JSON.stringify(v) : String(v)}
-                {typeof v === "number" ? unitOf(k) : ""}
-              </td>
-            </tr>
-          ))}
-        </tbody>
-      </table>
+      <div className="table-wrap">
+        <table className="metrics">
+          <caption className="sr-only">Figures of the simulated drawing</caption>
+          <tbody>
+            {simple.map((k) => (
+              <tr key={k}>
+                <th scope="row">{k.replace(/_/g, " ")}</th>
+                <td>{metricText(k, metrics[k])}</td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
+      </div>
+      {nested.map((k) => (
+        <details key={k}>
+          <summary>{k.replace(/_/g, " ")}</summary>
+          <Nested value={metrics[k]} />
+        </details>
+      ))}
     </div>
+  );
+}
+
+function rank(key: string): number {
+  const i = CONTRACT_FIRST.indexOf(key);
+  return i < 0 ? CONTRACT_FIRST.length : i;
+}
+
+function metricText(key: string, v: unknown): string {
+  if (typeof v === "number") return `${Number.isInteger(v) ? v : v.toFixed(2)}${unitOf(key)}`;
+  if (v === null || v === undefined) return "–";
+  return String(v);
+}
+
+function Nested({ value }: { value: unknown }) {
+  if (value === null || typeof value !== "object") return <span>{String(value)}</span>;
+  const entries = Object.entries(value as Record<string, unknown>);
+  if (!entries.length) return <span className="muted">none</span>;
+  return (
+    <dl className="details">
+      {entries.map(([k, v]) => (
+        <div key={k}>
+          <dt>{k.replace(/_/g, " ")}</dt>
+          <dd>{typeof v === "object" && v !== null ? <Nested value={v} /> : metricText(k, v)}</dd>
+        </div>
+      ))}
+    </dl>
   );
 }

@@ -1,0 +1,290 @@
+"""Taking a statement in the browser as the NAO dialogue: by mouse, by keyboard only, re-asking, resuming."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import pytest
+from playwright.sync_api import Page, expect
+
+from tests.e2e.support import (
+    PASSWORD,
+    Server,
+    api_case,
+    robot_says,
+    screenshot,
+    sign_in,
+    statements,
+    tab_to,
+    unique,
+    web_storage,
+)
+
+
+@pytest.fixture(scope="module")
+def vocabulary(server: Server) -> dict:
+    status, body = server.api("GET", "/api/vocabulary", token=server.token("officer"))
+    assert status == 200
+    return body  # type: ignore[return-value]
+
+
+def js_round(x: float) -> int:
+    return math.floor(x + 0.5)  # Math.round, as the console rounds a band's middle
+
+
+def band_middle(vocabulary: dict, key: str, code: int) -> int:
+    bands = vocabulary["age_bands"] if key == "age" else vocabulary["height_bands"]
+    band = next(b for b in bands if b["code"] == code)
+    low, high = (band["low"], band["high"]) if key == "age" else (band["low_cm"], band["high_cm"])
+    return js_round((low + high) / 2)
+
+
+def number_range(vocabulary: dict, key: str) -> tuple[int, int]:
+    attribute = next(a for a in vocabulary["attributes"] if a["key"] == key)
+    if attribute["kind"] == "interval":
+        bands = vocabulary["age_bands"] if key == "age" else vocabulary["height_bands"]
+        return min(b["code"] for b in bands), max(b["code"] for b in bands)
+    codes = [v["code"] for v in attribute["values"]]
+    if all(isinstance(c, int) for c in codes):
+        return min(codes), max(codes)
+    return 1, len(codes)
+
+
+def choose(page: Page, number: int) -> None:
+    """Clicks the numbered picture (or range) card `number`, as a witness pointing at it."""
+    radio = page.get_by_role("radio", name=re.compile(rf"^{number}: "))
+    page.locator("label.choice", has=radio).click()
+    expect(radio).to_be_checked()
+
+
+def next_step(page: Page) -> None:
+    page.locator(".step-nav").get_by_role("button", name=re.compile("^(Next|Review the answers)$")).click()
+
+
+def start_dialogue(page: Page, case_id: int) -> None:
+    page.goto(f"/cases/{case_id}/statement")
+    expect(robot_says(page)).to_contain_text("Hello")
+
+
+def through_opening_steps(page: Page) -> None:
+    """Witness label, free recall and viewing condition, with the keyboard."""
+    expect(page.get_by_label("Witness label")).to_be_focused()
+    page.keyboard.press("Enter")
+    expect(robot_says(page)).to_have_text("Tell me everything you remember about the person.")
+    page.keyboard.type("Short, dark hair.")
+    page.keyboard.press("Control+Enter")
+    expect(page.locator("h2.question")).to_have_text("Viewing condition")
+    page.keyboard.press("Space")  # the first choice (viewed) has the focus
+    page.keyboard.press("Enter")
+
+
+def test_statement_by_mouse(page: Page, server: Server, vocabulary: dict) -> None:
+    sign_in(page, "officer")
+    reference = unique("MOUSE")
+    page.get_by_role("button", name="New case").click()
+    page.get_by_label("Reference").fill(reference)
+    page.get_by_label("Title").fill("Bag snatched at the market")
+    page.get_by_role("button", name="Open case").click()
+    expect(page.get_by_role("heading", level=1)).to_contain_text(reference)
+    case_id = int(page.url.rstrip("/").rsplit("/", 1)[-1])
+
+    page.get_by_role("link", name="Take a statement").click()
+    expect(robot_says(page)).to_contain_text("Hello")
+    page.get_by_label("Witness label").fill("Witness M")
+    next_step(page)
+    expect(robot_says(page)).to_have_text("Tell me everything you remember about the person.")
+    page.get_by_label("What the witness said").fill("A woman in her thirties with a long face.")
+    next_step(page)
+    page.locator(".condition label", has_text="Viewed").click()
+    page.get_by_label("Notes on how the person was seen").fill("3 m away, daylight, about 10 s")
+    next_step(page)
+
+    order = vocabulary["dialogue_order"]
+    plan = {"gender": 2, "age": 4, "height_cm": 3, "face_type": 1, "face_tone": 3, "eye_shape": None,
+            "eyebrow": 3, "lip": 2, "nose": 5, "special_mark": 1}
+    assert set(plan) == set(order), "the test's plan must cover the vocabulary's dialogue"
+    for position, key in enumerate(order, start=1):
+        attribute = next(a for a in vocabulary["attributes"] if a["key"] == key)
+        expect(page.locator("h2.question")).to_contain_text(attribute["label"])
+        expect(robot_says(page)).to_contain_text(f"Question {position} of {len(order)}. {attribute['question']}")
+        if key == "face_type":
+            expect(page.locator("label.choice img")).to_have_count(len(attribute["values"]))
+            screenshot(page, "dialogue-face-type-desktop")
+        if key == "special_mark":
+            screenshot(page, "dialogue-special-mark-desktop")
+        if plan[key] is None:
+            page.locator(".confidence label", has_text="Don't know").click()
+        else:
+            choose(page, plan[key])
+        if key == "face_tone":
+            page.locator(".confidence label", has_text="Not sure").click()
+        next_step(page)
+
+    expect(page.locator("h2.question")).to_have_text("Review the statement")
+    review = page.locator("table.review")
+    expect(review.locator("tr[data-attribute=eye_shape]")).to_contain_text("don't know")
+    expect(review.locator("tr[data-attribute=face_tone]")).to_contain_text("not sure")
+    expect(review.locator("tr[data-attribute=age]")).to_contain_text("4: 31-35 years")
+    expect(review.locator("tr[data-attribute=face_type] img")).to_be_visible()
+    expect(page.get_by_role("img", name="Composite face built from the answers above")).to_be_visible()
+    screenshot(page, "dialogue-review-desktop")
+
+    # Change one answer from the review page and come straight back.
+    review.get_by_role("button", name="Change lips").click()
+    choose(page, 4)
+    page.get_by_role("button", name="Back to the review").click()
+    expect(review.locator("tr[data-attribute=lip]")).to_contain_text("4: Wide")
+
+    page.get_by_role("button", name="Submit the statement").click()
+    expect(page.get_by_role("heading", name="Statement submitted")).to_be_visible()
+
+    stored = [s for s in statements(server, case_id) if s["witness"] == "Witness M"]
+    assert len(stored) == 1
+    s = stored[0]
+    assert s["viewing_condition"] == "viewed"
+    assert s["condition_notes"] == "3 m away, daylight, about 10 s"
+    assert s["free_recall"] == "A woman in her thirties with a long face."
+    d = s["description"]
+    assert d["gender"] == "F"
+    assert d["age"] == band_middle(vocabulary, "age", 4)
+    assert d["height_cm"] == pytest.approx(band_middle(vocabulary, "height_cm", 3))
+    assert (d["face_type"], d["face_tone"], d["eyebrow"], d["lip"], d["nose"], d["special_mark"]) == (1, 3, 3, 4, 5, 1)
+    assert d.get("eye_shape") is None
+    assert s["confidences"]["face_tone"] == "unsure"
+    assert s["confidences"]["eye_shape"] == "unknown"
+    assert s["confidences"]["gender"] == "sure"
+    # Submitting ended the draft, and nothing about the witness stayed in the browser.
+    status, draft = server.api("GET", f"/api/cases/{case_id}/draft", token=server.token("officer"))
+    assert status == 200 and draft is None
+    assert web_storage(page) == {"local": {}, "session": {}}
+
+
+def test_statement_by_keyboard_only(page: Page, server: Server, vocabulary: dict) -> None:
+    case_id, reference = api_case(server)
+    page.goto("/")
+    expect(page.get_by_label("Username")).to_be_focused()
+    page.keyboard.type("officer")
+    page.keyboard.press("Tab")
+    page.keyboard.type(PASSWORD)
+    page.keyboard.press("Enter")
+    expect(page.get_by_role("heading", name="Cases")).to_be_visible()
+    tab_to(page, reference)
+    page.keyboard.press("Enter")
+    expect(page.get_by_role("heading", level=1)).to_contain_text(reference)
+    tab_to(page, "Take a statement")
+    page.keyboard.press("Enter")
+    expect(robot_says(page)).to_contain_text("Hello")
+    expect(page.get_by_label("Witness label")).to_be_focused()
+    through_opening_steps(page)
+
+    order = vocabulary["dialogue_order"]
+    for key in order:
+        attribute = next(a for a in vocabulary["attributes"] if a["key"] == key)
+        expect(page.locator("h2.question")).to_contain_text(attribute["label"])
+        number_field = page.get_by_label("Number said by the witness")
+        expect(number_field).to_be_focused()
+        if key == order[0]:
+            # The focus is visible (a 3 px outline), not just present.
+            assert page.evaluate("() => getComputedStyle(document.activeElement).outlineStyle") != "none"
+        if key == "face_tone":
+            # Not sure: Tab to the confidence choices, arrow to "Not sure", then say the number.
+            tab_to(page, re.compile("^Sure$"))
+            page.keyboard.press("ArrowRight")
+            page.keyboard.type("4")
+            expect(number_field).to_be_focused()
+            page.keyboard.press("Enter")
+        elif key == "eye_shape":
+            tab_to(page, re.compile("^Sure$"))
+            page.keyboard.press("ArrowRight")
+            page.keyboard.press("ArrowRight")
+            expect(page.get_by_role("radio", name="Don't know")).to_be_checked()
+            page.keyboard.press("Enter")
+        else:
+            low, _ = number_range(vocabulary, key)
+            page.keyboard.type(str(low + 1))
+            page.keyboard.press("Enter")
+
+    expect(page.locator("h2.question")).to_have_text("Review the statement")
+    expect(page.get_by_role("button", name="Submit the statement")).to_be_focused()
+    page.keyboard.press("Enter")
+    expect(page.get_by_role("heading", name="Statement submitted")).to_be_visible()
+
+    [s] = statements(server, case_id)
+    d, c = s["description"], s["confidences"]
+    assert s["viewing_condition"] == "viewed" and s["free_recall"] == "Short, dark hair."
+    assert d["face_tone"] == 4 and c["face_tone"] == "unsure"
+    assert d.get("eye_shape") is None and c["eye_shape"] == "unknown"
+    genders = next(a for a in vocabulary["attributes"] if a["key"] == "gender")["values"]
+    assert d["gender"] == genders[1]["code"]  # number 2 = the second value (Table 3.3.10's [1-2])
+    assert d["age"] == band_middle(vocabulary, "age", number_range(vocabulary, "age")[0] + 1)
+    assert d["face_type"] == 2 and d["special_mark"] == 2
+    assert all(c[k] == "sure" for k in order if k not in ("face_tone", "eye_shape"))
+
+
+def test_out_of_range_number_is_asked_again(page: Page, server: Server, vocabulary: dict) -> None:
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    start_dialogue(page, case_id)
+    through_opening_steps(page)
+    order = vocabulary["dialogue_order"]
+    for key in order[: order.index("face_type")]:
+        low, _ = number_range(vocabulary, key)
+        page.keyboard.type(str(low + 1))
+        page.keyboard.press("Enter")
+    face = next(a for a in vocabulary["attributes"] if a["key"] == "face_type")
+    low, high = number_range(vocabulary, "face_type")
+    expect(page.locator("h2.question")).to_contain_text(face["label"])
+
+    page.keyboard.type(str(high + 6))
+    page.keyboard.press("Enter")
+    expect(robot_says(page)).to_have_text(f"I heard {high + 6}; please say a number from {low} to {high}.")
+    expect(page.locator("h2.question")).to_contain_text(face["label"])
+    screenshot(page, "dialogue-reasked")
+    page.keyboard.type("0")
+    page.keyboard.press("Enter")
+    expect(robot_says(page)).to_have_text(f"I heard 0; please say a number from {low} to {high}.")
+    page.keyboard.type("abc")
+    page.keyboard.press("Enter")
+    expect(robot_says(page)).to_have_text(f"I heard “abc”; please say a number from {low} to {high}.")
+    expect(page.locator("h2.question")).to_contain_text(face["label"])
+
+    page.keyboard.type("3")
+    page.keyboard.press("Enter")
+    following = next(a for a in vocabulary["attributes"] if a["key"] == order[order.index("face_type") + 1])
+    expect(page.locator("h2.question")).to_contain_text(following["label"])
+    expect(page.get_by_role("status").filter(has_text="Saved")).to_be_visible()
+    status, draft = server.api("GET", f"/api/cases/{case_id}/draft", token=server.token("officer"))
+    assert status == 200
+    answer = draft["data"]["answers"]["face_type"]  # type: ignore[index]
+    assert answer["value"] == 3 and answer["reasked"] == 3
+
+
+def test_reload_resumes_the_dialogue_from_the_server_draft(page: Page, server: Server, vocabulary: dict) -> None:
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    start_dialogue(page, case_id)
+    through_opening_steps(page)
+    order = vocabulary["dialogue_order"]
+    for key in order[:3]:
+        low, _ = number_range(vocabulary, key)
+        page.keyboard.type(str(low + 1))
+        page.keyboard.press("Enter")
+    current = next(a for a in vocabulary["attributes"] if a["key"] == order[3])
+    expect(page.locator("h2.question")).to_contain_text(current["label"])
+    expect(page.get_by_role("status").filter(has_text="Saved")).to_be_visible()
+
+    page.reload()
+    expect(page.get_by_text("Resumed the statement in progress")).to_be_visible()
+    expect(page.locator("h2.question")).to_contain_text(current["label"])
+    page.get_by_role("button", name="Back").click()
+    previous = order[2]
+    low, _ = number_range(vocabulary, previous)
+    expect(page.get_by_role("radio", name=re.compile(rf"^{low + 1}: "))).to_be_checked()
+    assert web_storage(page) == {"local": {}, "session": {}}
+
+    # Starting over throws the draft away on the server too.
+    page.get_by_role("button", name="Discard it and start over").click()
+    expect(page.get_by_label("Witness label")).to_be_visible()
+    status, draft = server.api("GET", f"/api/cases/{case_id}/draft", token=server.token("officer"))
+    assert status == 200 and draft is None

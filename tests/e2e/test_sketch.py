@@ -1,0 +1,49 @@
+"""A sketch job from a statement, watched to the end in the browser: composite, drawing, figures, 3-D view."""
+
+from __future__ import annotations
+
+import pytest
+from playwright.sync_api import Page, expect
+
+from tests.e2e.support import Server, api_case, api_statement, has_endpoint, screenshot, sign_in
+
+S1 = {"gender": "F", "age": 33, "height_cm": 162.56, "face_type": 1, "face_tone": 3, "eye_shape": 4,
+      "eyebrow": 3, "lip": 2, "nose": 5, "special_mark": 1}
+CONTRACT_METRICS = ("strokes", "pen_down_mm", "pen_up_mm", "ik_max_error_mm", "trace_mean_error_mm",
+                    "trace_max_error_mm", "draw_time_s")
+
+
+@pytest.fixture(autouse=True)
+def _sketch_api(server: Server) -> None:
+    if not has_endpoint(server, "post", "/api/sketches"):
+        pytest.xfail("the sketch API (POST /api/sketches) is not in this build yet")
+
+
+def test_sketch_from_a_statement_runs_to_done(page: Page, server: Server) -> None:
+    case_id, _ = api_case(server)
+    api_statement(server, case_id, S1)
+    sign_in(page, "officer")
+    page.goto(f"/cases/{case_id}")
+    page.get_by_role("button", name="Draw a sketch").click()
+    expect(page.get_by_role("heading", level=1)).to_contain_text("Sketch")
+    status = page.locator(".sketch-status .badge")
+    expect(status).to_have_text("done", timeout=150_000)
+    screenshot(page, "sketch-done")
+
+    expect(page.get_by_role("img", name="Composite sketch built from the chosen prototypes")).to_be_visible()
+    drawing = page.get_by_role("img", name="The drawing the simulated NAO arm made with its pen")
+    expect(drawing).to_be_visible()
+    assert page.evaluate("(img) => img.naturalWidth > 0", drawing.element_handle())
+    metrics = page.locator("table.metrics")
+    for name in CONTRACT_METRICS:
+        expect(metrics).to_contain_text(name.replace("_", " "))
+    scene = page.locator("iframe.scene")
+    expect(scene).to_have_attribute("title", "Recorded 3-D view of the simulated NAO arm drawing the sketch "
+                                             "(play button and time slider inside)")
+    response = page.request.get(scene.get_attribute("src") or "")
+    assert response.status == 200 and "text/html" in response.headers["content-type"]
+    expect(page.get_by_role("link", name="trajectory.json")).to_be_visible()
+
+    page.goto(f"/cases/{case_id}")
+    expect(page.locator(".sketch-list li")).to_have_count(1)
+    expect(page.locator(".sketch-list .badge")).to_have_text("done")
