@@ -94,3 +94,33 @@ def test_admin_filters_the_audit_trail(page: Page, server: Server) -> None:
     page.get_by_role("button", name="Check the hash chain").click()
     expect(page.get_by_text("The chain is intact")).to_be_visible()
     screenshot(page, "audit-trail")
+
+
+def test_training_views_import_and_list(page: Page, server: Server) -> None:
+    sign_in(page, "analyst")
+    page.goto("/views")
+    page.get_by_role("button", name="Import CSV").click()
+    witness = unique("w")
+    columns = "person_external_id,gender,age,height_cm,face_type,face_tone,eye_shape,eyebrow,lip,nose,special_mark,condition,witness"
+    page.get_by_label("or paste the CSV text").fill(
+        f"{columns}\nthesis-S1,F,30,160,1,3,,3,2,5,1,forensic,{witness}\nthesis-S2,F,27,171,6,4,3,1,2,5,1,viewed,{witness}\n")
+    page.get_by_role("button", name="Import", exact=True).click()
+    expect(page.get_by_role("status").filter(has_text="Imported 2 rows")).to_be_visible()
+    page.get_by_label("Person (external id)").fill("thesis-S1")
+    page.get_by_role("button", name="Filter", exact=True).click()
+    row = page.locator("tbody tr", has_text=witness)
+    expect(row).to_have_count(1)
+    expect(row).to_contain_text("forensic")
+    expect(row.locator("td").nth(7)).to_have_text("unknown")  # the empty eye_shape cell (after condition, witness)
+
+
+def test_wrong_password_says_so_and_sign_out_ends_the_session(page: Page, server: Server) -> None:
+    page.goto("/")
+    page.get_by_label("Username").fill("officer")
+    page.get_by_label("Password").fill("not the password")
+    page.get_by_role("button", name="Sign in").click()
+    expect(page.get_by_role("alert")).to_contain_text("Could not sign in")
+    sign_in(page, "officer")
+    page.get_by_role("button", name="Sign out").click()
+    expect(page.get_by_role("button", name="Sign in")).to_be_visible()
+    assert page.request.get("/api/auth/me").status == 401

@@ -54,6 +54,16 @@ def test_search_shows_possible_matches_with_explanations(page: Page, server: Ser
     status, stored = server.api("GET", f"/api/statements/{statement['id']}", token=server.token("officer"))
     assert status == 200 and stored["description"]["face_type"] == 1  # type: ignore[index]
 
+    # Kept for good, the change is a correction: a new version; the witness's original stays as given.
+    page.get_by_label(re.compile("Reason, to store the changed answers")).fill("the witness corrected the face shape")
+    page.get_by_role("button", name="Store as a correction").click()
+    expect(page.get_by_role("status").filter(has_text="Stored as version 2")).to_be_visible()
+    expect(page.locator("td.edited")).to_have_count(0)
+    versions = {s["version"]: s for s in server.api("GET", f"/api/cases/{case_id}/statements",
+                                                      token=server.token("officer"))[1]}  # type: ignore[union-attr]
+    assert versions[1]["description"]["face_type"] == 1 and versions[1]["is_current"] is False
+    assert versions[2]["description"]["face_type"] == 2 and versions[2]["correction_reason"]
+
     page.goto(f"/cases/{case_id}")
     expect(page.get_by_role("table", name="Searches of this case").locator("tbody tr")).to_have_count(2)
     expect(page.get_by_role("heading", level=1)).to_contain_text(reference)

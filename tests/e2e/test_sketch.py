@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from playwright.sync_api import Page, expect
 
-from tests.e2e.support import Server, api_case, api_statement, has_endpoint, screenshot, sign_in
+from tests.e2e.support import ROOT, Server, api_case, api_statement, has_endpoint, screenshot, sign_in
 
 S1 = {"gender": "F", "age": 33, "height_cm": 162.56, "face_type": 1, "face_tone": 3, "eye_shape": 4,
       "eyebrow": 3, "lip": 2, "nose": 5, "special_mark": 1}
@@ -47,3 +47,30 @@ def test_sketch_from_a_statement_runs_to_done(page: Page, server: Server) -> Non
     page.goto(f"/cases/{case_id}")
     expect(page.locator(".sketch-list li")).to_have_count(1)
     expect(page.locator(".sketch-list .badge")).to_have_text("done")
+
+
+PHOTOS = ROOT / "tests" / "drawing" / "data"
+
+
+def test_sketch_from_an_uploaded_photo(page: Page, server: Server) -> None:
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    page.goto(f"/cases/{case_id}")
+    page.get_by_label("Sketch from a photo").set_input_files(str(PHOTOS / "astronaut.jpg"))
+    page.get_by_role("button", name="Start sketch").click()
+    expect(page.get_by_text("Drawn from an uploaded photo.")).to_be_visible()
+    expect(page.locator(".sketch-status .badge")).to_have_text("done", timeout=150_000)
+    expect(page.get_by_role("img", name="The drawing the simulated NAO arm made with its pen")).to_be_visible()
+    screenshot(page, "sketch-photo-done")
+
+
+def test_a_photo_without_a_face_fails_with_a_reason(page: Page, server: Server) -> None:
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    page.goto(f"/cases/{case_id}")
+    page.get_by_label("Sketch from a photo").set_input_files(str(PHOTOS / "rocket.jpg"))
+    page.get_by_role("button", name="Start sketch").click()
+    expect(page.locator(".sketch-status .badge")).to_have_text("failed", timeout=150_000)
+    reason = page.get_by_role("alert")
+    expect(reason).to_contain_text("The sketch failed:")
+    assert len(reason.inner_text()) > len("The sketch failed: ") + 5  # says why, not just that

@@ -3,7 +3,7 @@
 import { type FormEvent, useEffect, useMemo, useState } from "react";
 import { call, isMissingEndpoint } from "../api";
 import type { CaseSearchIn, SearchIn, SearchOut, SearchResult, StatementOut } from "../client/types.gen";
-import { getCase, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
+import { correctStatement, getCase, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
 import { CONFIDENCE_LABELS } from "../dialogue/state";
 import { createSketch, personComposite } from "../pending";
 import { Link, navigate, useLocation } from "../router";
@@ -35,6 +35,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
   const [refined, setRefined] = useState(false);
   const [error, setError] = useState<unknown>(null);
   const [busy, setBusy] = useState(false);
+  const [notice, setNotice] = useState("");
 
   const current = useMemo(() => statements.data ?? [], [statements.data]);
   useEffect(() => {
@@ -152,6 +153,18 @@ export function SearchPage({ caseId }: { caseId: number }) {
             {methods.data?.find((m) => m.name === method)?.description}
           </p>
           <Refine vocabulary={vocabulary} attributes={attributes} statements={chosen} edits={edits} setEdits={setEdits} choices={(a) => choicesFor(vocabulary, pictures, a)} />
+          {changed && chosen.length === 1 ? (
+            <Correct
+              statement={chosen[0]}
+              description={described(chosen[0])}
+              onStored={(stored) => {
+                setNotice(`Stored as version ${stored.version} of ${stored.witness}'s statement; the earlier version is kept.`);
+                setEdits({});
+                setSelected([stored.id]);
+                statements.reload();
+              }}
+            />
+          ) : null}
           <div className="buttons">
             <button type="submit" className="primary" disabled={busy || !chosen.length || !method}>
               {busy ? "Searching…" : result ? "Search again" : "Search"}
@@ -165,6 +178,11 @@ export function SearchPage({ caseId }: { caseId: number }) {
           </div>
         </form>
       )}
+      {notice ? (
+        <p className="success" role="status">
+          {notice}
+        </p>
+      ) : null}
       <ErrorMessage error={error} title="The search failed" />
       {result ? <Results result={result} page={page} pageSize={pageSize} setPage={setPage} refined={refined} /> : null}
     </section>
@@ -368,7 +386,7 @@ function MatchCard({ result }: { result: SearchResult }) {
             .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, person[a.key])}`)
             .join(" · ")}
         </p>
-        <Explanation explanation={result.explanation} />
+        <Explanation explanation={result.explanation} person={person} />
       </div>
     </li>
   );
@@ -377,7 +395,7 @@ function MatchCard({ result }: { result: SearchResult }) {
 const LIST_KEYS = ["agreed", "disagreed"] as const;
 
 /** Why a record is a possible match: the answers that agreed and disagreed, and what was not compared. */
-function Explanation({ explanation, heading }: { explanation: Record<string, unknown>; heading?: string }) {
+function Explanation({ explanation, heading, person }: { explanation: Record<string, unknown>; heading?: string; person: Record<string, unknown> }) {
   const { vocabulary } = useVocabulary();
   if (!explanation || typeof explanation !== "object") return null;
   const witnesses = Array.isArray(explanation.witnesses) ? (explanation.witnesses as Record<string, unknown>[]) : null;
@@ -396,7 +414,7 @@ function Explanation({ explanation, heading }: { explanation: Record<string, unk
         return (
           <p key={key} className={key}>
             <strong>{key === "agreed" ? "Agreed" : "Disagreed"}:</strong>{" "}
-            {list.length ? list.map((k) => answerVsRecord(vocabulary, String(k), key === "agreed", contributions)).join(", ") : "none"}
+            {list.length ? list.map((k) => answerVsRecord(vocabulary, String(k), key === "agreed", person, contributions)).join(" · ") : "none"}
           </p>
         );
       })}
@@ -421,7 +439,7 @@ function Explanation({ explanation, heading }: { explanation: Record<string, unk
         </p>
       ) : null}
       {witnesses
-        ? witnesses.map((w, i) => <Explanation key={i} explanation={w} heading={`Statement ${i + 1}`} />)
+        ? witnesses.map((w, i) => <Explanation key={i} explanation={w} heading={`Statement ${i + 1}`} person={person} />)
         : null}
       {rest.length ? (
         <details>
@@ -440,14 +458,18 @@ function Explanation({ explanation, heading }: { explanation: Record<string, unk
   );
 }
 
-function answerVsRecord(vocabulary: Vocabulary, key: string, agreed: boolean, contributions?: Record<string, unknown>): string {
+function answerVsRecord(vocabulary: Vocabulary, key: string, agreed: boolean, person: Record<string, unknown>,
+                        contributions?: Record<string, unknown>): string {
   const c = contributions?.[key] as { answer?: unknown; record?: unknown } | undefined;
   const label = labelOf(vocabulary, key);
-  if (!c || typeof c !== "object" || !("record" in c)) return label;
+  if (!c || typeof c !== "object" || !("record" in c)) {
+    // The method names the attribute only: the record's own value says what agreed or not.
+    return key in person ? `${label}: ${agreed ? "" : "record "}${valueLabel(vocabulary, key, person[key])}` : label;
+  }
   const answers = [...new Set((Array.isArray(c.answer) ? c.answer : [c.answer]).map((a) => valueLabel(vocabulary, key, a)))];
   const record = valueLabel(vocabulary, key, c.record);
-  if (agreed && answers.length === 1 && answers[0] === record) return `${label} (${record})`;
-  return `${label} (said ${answers.join(" / ")}; record ${record})`;
+  if (agreed && answers.length === 1 && answers[0] === record) return `${label}: ${record}`;
+  return `${label}: said ${answers.join(" / ")}, record ${record}`;
 }
 
 /** Scores span several orders of magnitude for a posterior; three decimals would show them all as 0. */
@@ -455,4 +477,44 @@ export function formatScore(score: number): string {
   if (score === 0) return "0";
   if (Math.abs(score) >= 0.01) return score.toFixed(3);
   return score.toExponential(1);
+}
+
+/** Keeps the changed answers for good: a correction is a new version of the statement (the old one stays). */
+function Correct({ statement, description, onStored }: { statement: StatementOut; description: Description; onStored: (s: StatementOut) => void }) {
+  const [reason, setReason] = useState("");
+  const [error, setError] = useState<unknown>(null);
+  const store = async () => {
+    setError(null);
+    try {
+      const stored = await call(
+        correctStatement({
+          path: { statement_id: statement.id },
+          body: {
+            witness: statement.witness,
+            description: description as never,
+            confidences: statement.confidences as Record<string, "sure" | "unsure" | "unknown">,
+            free_recall: statement.free_recall,
+            viewing_condition: statement.viewing_condition as "viewed" | "forensic",
+            condition_notes: statement.condition_notes,
+            reason,
+          },
+        }),
+      );
+      onStored(stored);
+    } catch (err) {
+      setError(err);
+    }
+  };
+  return (
+    <div className="correct">
+      <label>
+        Reason, to store the changed answers as a correction of {statement.witness}'s statement
+        <input value={reason} onChange={(e) => setReason(e.target.value)} maxLength={2000} placeholder="e.g. the witness corrected the face shape" />
+      </label>
+      <button type="button" onClick={() => void store()} disabled={!reason.trim()}>
+        Store as a correction
+      </button>
+      <ErrorMessage error={error} title="The correction was not stored" />
+    </div>
+  );
 }

@@ -64,7 +64,7 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
         {job.case_id ? (
           <>
             {" "}
-            › <Link href={`/cases/${job.case_id}`}>case</Link>
+            › <Link href={`/cases/${job.case_id}`}>case {job.case_id}</Link>
           </>
         ) : null}{" "}
         › sketch {String(job.id)}
