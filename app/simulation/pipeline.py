@@ -41,7 +41,7 @@ class DrawingRun:
 def simulate_drawing(strokes: Sequence[np.ndarray], board: BoardPlacement | None = None,
                      pen: Pen | None = None, servo: Servo | None = None, limits: Limits | None = None,
                      timestep: float = 0.002, lift: float = 0.010, press_depth: float = 0.002,
-                     solve_ik: Callable | None = None, posture: np.ndarray | None = None,
+                     posture: np.ndarray | None = None,
                      progress: Callable[[float], None] | None = None) -> DrawingRun:
     """Draw `strokes` (board-frame polylines (k, 2) in metres, in drawing order) with the simulated arm.
 
@@ -51,8 +51,7 @@ def simulate_drawing(strokes: Sequence[np.ndarray], board: BoardPlacement | None
     pen = pen or Pen()
     t0 = time.perf_counter()
     model = build_model(board, pen, servo, timestep=timestep)
-    plan = plan_drawing(strokes, board, model, pen, lift=lift, press_depth=press_depth,
-                        solve_ik=solve_ik, posture=posture)
+    plan = plan_drawing(strokes, board, pen, lift=lift, press_depth=press_depth, posture=posture)
     t1 = time.perf_counter()
     trajectory = time_parameterize(plan.moves, limits)
     t2 = time.perf_counter()

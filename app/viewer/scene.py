@@ -14,6 +14,13 @@ plays the recording back with its own docked playback bar: play/pause button, a 
 time slider over the whole drawing (drag to scrub, which pauses), and a playback-speed selector;
 the recording loops. Playback time is simulated time.
 
+Console: viser prints a banner when a server starts and "(viser) Server stopped" when it stops,
+whatever its `verbose` flag, through rich's process-wide console (`rich.print`); it has no logger or
+console of its own to redirect. `record_scene` sets that rich console quiet while any recording is
+running (counted across threads) and restores it afterwards; sys.stdout is never touched. Anything
+else printing through rich's global console during a recording is silenced too (nothing in app/
+does).
+
 Size: frames are sampled at `fps` over the drawing, at most `max_frames` of them (the frame rate is
 lowered for long drawings); the ink is cut into one small line-segment node per frame, thinned to
 points `ink_spacing` apart, so the page grows by tens of bytes per frame over viser's ~0.8 MB client.
@@ -21,7 +28,12 @@ points `ink_spacing` apart, so the page grows by tens of bytes per frame over vi
 
 from __future__ import annotations
 
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+
 import numpy as np
+import rich
 import viser
 import viser.transforms as vtf
 
@@ -72,6 +84,30 @@ def _add_rod(scene, name: str, start: np.ndarray, end: np.ndarray, radius: float
                         subdivisions=2)
 
 
+_quiet_lock = threading.Lock()
+_quiet_count = 0
+_quiet_before = False
+
+
+@contextmanager
+def quiet_viser() -> Iterator[None]:
+    """Silence viser's rich prints for the duration (re-entrant and thread-safe, see the docstring)."""
+    global _quiet_count, _quiet_before
+    console = rich.get_console()
+    with _quiet_lock:
+        if _quiet_count == 0:
+            _quiet_before = console.quiet
+            console.quiet = True
+        _quiet_count += 1
+    try:
+        yield
+    finally:
+        with _quiet_lock:
+            _quiet_count -= 1
+            if _quiet_count == 0:
+                console.quiet = _quiet_before
+
+
 def frame_times(result: SimulationResult, fps: float, max_frames: int) -> np.ndarray:
     """Frame instants over the simulated run: `fps`, lowered if needed to stay within `max_frames`."""
     t0, t1 = float(result.times[0]), float(result.times[-1])
@@ -102,6 +138,12 @@ def record_scene(result: SimulationResult, board: BoardPlacement, pen: Pen | Non
                               for j in range(result.angles.shape[1])])
     frame_of_sample = np.searchsorted(times, result.times, side="left")
 
+    with quiet_viser():
+        return _record(result, board, pen, times, angles, frame_of_sample, ink_spacing, title, dark_mode)
+
+
+def _record(result: SimulationResult, board: BoardPlacement, pen: Pen, times: np.ndarray, angles: np.ndarray,
+            frame_of_sample: np.ndarray, ink_spacing: float, title: str | None, dark_mode: bool) -> str:
     server = viser.ViserServer(host="127.0.0.1", port=0, verbose=False)
     try:
         scene = server.scene

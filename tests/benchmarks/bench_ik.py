@@ -8,6 +8,9 @@ Timed (best of ``--repeats``):
 * numeric IK, the whole path in one call, warm-started along it (``solve_ik(path, seed=posture)``);
 * the same without the path continuity (``warm_start=False``);
 * the closed-form 3-DOF solution (section 4.5), whole path;
+* the sketch pipeline's case: the same face as pen-tip targets (``tool_offset`` = the default pen's
+  tip) filling the simulation's face drawing area (app.simulation.board, a table at torso z = 4.9 cm),
+  warm-started, with the pen's posture (app.simulation.plan.PEN_DRAWING_POSTURE);
 * baseline: ikpy 4.2 ``Chain.inverse_kinematics`` on the same URDF numbers (``app.kinematics.urdf``),
   one call per point, each seeded with the previous point's solution, on the first ``--ikpy-points``
   points (default 100; NOTES.md measured about 23 ms a point).
@@ -61,6 +64,18 @@ def drawing_path(n: int) -> tuple[np.ndarray, object]:
     return placement.to_torso(uv), placement
 
 
+def pen_path(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The face as pen-tip targets (paper depth) filling the default face area; and its size (m)."""
+    from app.simulation.board import FACE_DRAWING_AREA, BoardPlacement
+
+    uv = np.concatenate(face_strokes(n))
+    x0, y0, x1, y1 = FACE_DRAWING_AREA
+    lo, extent = uv.min(axis=0), np.ptp(uv, axis=0)
+    scale = min((x1 - x0) / extent[0], (y1 - y0) / extent[1])
+    board_xy = np.array([(x0 + x1) / 2, (y0 + y1) / 2]) + (uv - lo - extent / 2) * scale
+    return BoardPlacement().to_torso(np.column_stack([board_xy, np.full(len(uv), -0.001)])), extent * scale
+
+
 def best_time(fn, repeats: int):
     """Best wall-clock and best CPU seconds over ``repeats`` calls, and the last result.
 
@@ -104,6 +119,13 @@ def run(points: int, ikpy_points: int, repeats: int) -> dict:
     t_ws, c_ws, r = best_time(lambda: solve_ik(path, seed=DRAWING_POSTURE), repeats)
     t_cold, c_cold, r_cold = best_time(lambda: solve_ik(path, warm_start=False), repeats)
     t_cf, c_cf, r_cf = best_time(lambda: solve_ik_closed_form(path), repeats)
+    from app.simulation.mjcf import Pen
+    from app.simulation.plan import PEN_DRAWING_POSTURE
+
+    tips, pen_size = pen_path(points)
+    tool = Pen().tool_offset
+    t_pen, c_pen, r_pen = best_time(lambda: solve_ik(tips, tool_offset=tool, posture=PEN_DRAWING_POSTURE,
+                                                     seed=PEN_DRAWING_POSTURE), repeats)
     chain = ikpy_chain()
     t_ikpy, c_ikpy, q_ikpy = best_time(lambda: ikpy_path(chain, path[:ikpy_points]), 1)
 
@@ -121,6 +143,11 @@ def run(points: int, ikpy_points: int, repeats: int) -> dict:
         "numeric_cold_cpu_us_per_point": c_cold / n * 1e6,
         "closed_form_us_per_point": t_cf / n * 1e6,
         "closed_form_cpu_us_per_point": c_cf / n * 1e6,
+        "pen_us_per_point": t_pen / len(tips) * 1e6,
+        "pen_cpu_us_per_point": c_pen / len(tips) * 1e6,
+        "pen_reachable": float(r_pen.reachable.mean()),
+        "pen_max_error_m": float(r_pen.position_error.max()),
+        "pen_drawing_size_mm": pen_size * 1000,
         "ikpy_ms_per_point": t_ikpy / ikpy_points * 1e3,
         "ikpy_cpu_ms_per_point": c_ikpy / ikpy_points * 1e3,
         "numeric_reachable": float(r.reachable.mean()),
@@ -134,6 +161,8 @@ def run(points: int, ikpy_points: int, repeats: int) -> dict:
     figures["speedup_vs_ikpy"] = figures["ikpy_ms_per_point"] * 1e3 / figures["numeric_us_per_point"]
     figures["cpu_speedup_vs_ikpy"] = (figures["ikpy_cpu_ms_per_point"] * 1e3
                                       / figures["numeric_cpu_us_per_point"])
+    figures["pen_cpu_speedup_vs_ikpy"] = (figures["ikpy_cpu_ms_per_point"] * 1e3
+                                          / figures["pen_cpu_us_per_point"])
     figures["closed_form_speedup_vs_ikpy"] = (figures["ikpy_ms_per_point"] * 1e3
                                               / figures["closed_form_us_per_point"])
     return figures
@@ -149,13 +178,17 @@ def report(f: dict) -> None:
              f"median {f['numeric_median_iterations']:.0f} iterations"),
             ("numeric IK, points independent", "numeric_cold", f"reached {f['cold_reachable']:.1%}"),
             ("closed form (3 DOF)", "closed_form",
-             f"reached {f['closed_form_reachable']:.1%} with RElbowYaw, RWristYaw fixed")]
+             f"reached {f['closed_form_reachable']:.1%} with RElbowYaw, RWristYaw fixed"),
+            ("numeric IK, pen tip, face area", "pen",
+             f"reached {f['pen_reachable']:.1%}, max error {f['pen_max_error_m'] * 1e6:.2f} um, face "
+             f"{f['pen_drawing_size_mm'][0]:.0f} x {f['pen_drawing_size_mm'][1]:.0f} mm")]
     for label, key, note in rows:
         print(f"{label:30s}: {f[key + '_us_per_point']:10.2f} {f[key + '_cpu_us_per_point']:10.2f}   {note}")
     print(f"{'ikpy, warm-started per point':30s}: {f['ikpy_ms_per_point'] * 1e3:10.0f} "
           f"{f['ikpy_cpu_ms_per_point'] * 1e3:10.0f}   max error {f['ikpy_max_error_m'] * 1e6:.2f} um")
     print(f"{'speed-up numeric vs ikpy':30s}: {f['speedup_vs_ikpy']:9.0f}x {f['cpu_speedup_vs_ikpy']:9.0f}x"
           "   (goals: >= 100 x, numeric <= 20 us/point)")
+    print(f"{'speed-up pen tip vs ikpy':30s}: {'':10s} {f['pen_cpu_speedup_vs_ikpy']:9.0f}x   (CPU)")
     print(f"{'speed-up closed form vs ikpy':30s}: {f['closed_form_speedup_vs_ikpy']:9.0f}x")
     print(f"largest joint step between neighbouring stroke points: "
           f"{f['max_joint_step_within_strokes_rad']:.4f} rad")
@@ -165,6 +198,7 @@ def test_bench_ik_small():
     f = run(points=200, ikpy_points=5, repeats=1)
     report(f)
     assert f["numeric_reachable"] == 1.0 and f["numeric_max_error_m"] <= POSITION_TOLERANCE
+    assert f["pen_reachable"] == 1.0 and f["pen_max_error_m"] <= POSITION_TOLERANCE
     assert f["ikpy_max_error_m"] < 1e-4
     assert all(np.all(np.isfinite(v)) and np.all(np.asarray(v) > 0) for k, v in f.items()
                if k.endswith(("per_point", "speedup_vs_ikpy")))

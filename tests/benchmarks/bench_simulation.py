@@ -1,12 +1,12 @@
 """Cost of simulating a face drawing on the MuJoCo arm, against a fine-timestep baseline (same run).
 
 Drawing: a witness composite (app.drawing.composite, oval face, every feature) ordered by the path
-planner (app.drawing.pathplan), ~390 stroke points, scaled into the default drawing area (about
-4 x 2.5 cm: the NAO arm's reachable band on the default board).
+planner (app.drawing.pathplan), scaled into the default drawing area (app.simulation.board: a
+7.8 x 10.14 cm face area on the table at torso z = 4.9 cm).
 
 Timed, each once (the machine is shared; --repeats for best-of):
-* pen-tip IK of every target (app.simulation.plan.pen_ik over app.kinematics.ik.solve_ik) and the
-  time parameterisation;
+* pen-tip IK of every target (app.simulation.plan.pen_ik: app.kinematics.solve_ik with the pen's
+  tool offset) and the time parameterisation;
 * the physics at the shipped timestep, 2 ms (implicitfast), and the baseline: the same trajectory at
   a naive 0.5 ms (what one picks without checking that 2 ms is as accurate), plus 1 ms;
   wall time, wall / simulated time, microseconds per step, and the trace metrics at each step size
@@ -28,7 +28,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from app.simulation.board import BoardPlacement  # noqa: E402
+from app.simulation.board import DEFAULT_DRAWING_AREA, BoardPlacement  # noqa: E402
 from app.simulation.mjcf import Pen, build_model  # noqa: E402
 from app.simulation.output import drawing_png, drawing_svg  # noqa: E402
 from app.simulation.plan import plan_drawing  # noqa: E402
@@ -64,7 +64,7 @@ def run(strokes: list[np.ndarray], timesteps=(SHIPPED_TIMESTEP, 0.001, BASELINE_
     board, pen = BoardPlacement(), Pen()
     figures: dict = {"points": int(sum(len(s) for s in strokes)), "strokes": len(strokes)}
     t_model, model = best_of(repeats, lambda: build_model(board, pen))
-    t_ik, plan = best_of(repeats, lambda: plan_drawing(strokes, board, model, pen))
+    t_ik, plan = best_of(repeats, lambda: plan_drawing(strokes, board, pen))
     t_time, traj = best_of(repeats, lambda: time_parameterize(plan.moves))
     figures.update(model_s=t_model, ik_s=t_ik, ik_targets=len(plan.ik_error),
                    ik_max_error_mm=float(plan.ik_error.max() * 1e3), timing_s=t_time,
@@ -119,7 +119,8 @@ def report(f: dict) -> None:
 
 
 def test_bench_simulation_small():
-    strokes = [square((0.095, 0.045), 0.02, per_edge=8)]
+    x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
+    strokes = [square(((x0 + x1) / 2, (y0 + y1) / 2), 0.02, per_edge=8)]
     f = run(strokes, timesteps=(SHIPPED_TIMESTEP, 0.001), viewer=False)
     for key in ("sim_2ms", "sim_1ms"):
         s = f[key]

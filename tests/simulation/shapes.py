@@ -20,11 +20,11 @@ def circle(centre, radius: float, points: int = 60) -> np.ndarray:
 
 
 def square_and_circle() -> list[np.ndarray]:
-    """A 3 cm square and a 3 cm circle side by side in the middle of the default drawing area."""
+    """A 3 cm square and a 3 cm circle one above the other in the middle of the default drawing area."""
     x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
     cy = (y0 + y1) / 2
     cx = (x0 + x1) / 2
-    return [square((cx - 0.035, cy), 0.03), circle((cx + 0.025, cy), 0.015)]
+    return [square((cx, cy - 0.025), 0.03), circle((cx, cy + 0.025), 0.015)]
 
 
 def fit_to_area(strokes: list[np.ndarray], area=DEFAULT_DRAWING_AREA,

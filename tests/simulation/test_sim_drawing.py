@@ -8,9 +8,19 @@ import cv2
 import numpy as np
 import pytest
 
+from app.drawing.raster import rasterize
 from app.simulation.board import BoardPlacement
 from app.simulation.mjcf import Pen, build_model
-from app.simulation.output import drawing_image, drawing_png, drawing_svg
+from app.simulation.output import (
+    CROP_MARGIN_MM,
+    PEN_WIDTH_MM,
+    PNG_HEIGHT_PX,
+    cv2_thickness,
+    drawing_image,
+    drawing_png,
+    drawing_svg,
+    picture_window,
+)
 from app.simulation.pipeline import simulate_drawing
 from app.simulation.plan import pen_targets
 from app.simulation.simulate import _brute_force, _segments, distance_to_polylines
@@ -75,18 +85,45 @@ def test_drawing_svg_is_parseable_and_holds_the_ink(run):
     assert len([el for el in with_planned.iter() if el.tag.endswith("path")]) == 2
 
 
-def test_drawing_png_decodes_to_the_board_size_with_ink_where_the_strokes_are(run):
-    png = drawing_png(run.result, run.board, px_per_mm=4)
+def _ink_on_board(image, lower, scale, board):
+    """Board (x, y) of the dark pixels' centres, for an image of the window at `lower` (picture mm)."""
+    ys, xs = np.nonzero(image < 128)
+    picture = lower + (np.column_stack([xs, ys]) + 0.5) / scale
+    return np.column_stack([picture[:, 0] / 1e3, board.height - picture[:, 1] / 1e3])
+
+
+def test_drawing_png_is_cropped_to_the_ink_at_800_px_with_a_half_millimetre_pen(run):
+    image = cv2.imdecode(np.frombuffer(drawing_png(run.result, run.board), np.uint8), cv2.IMREAD_GRAYSCALE)
+    assert image.shape[0] == PNG_HEIGHT_PX
+    lower, upper = picture_window(run.result, run.board)
+    scale = PNG_HEIGHT_PX / (upper - lower)[1]
+    assert image.shape[1] == round((upper - lower)[0] * scale)
+    assert np.array_equal(drawing_image(run.result, run.board), image)
+    # Ink pixels map back onto the planned strokes (picture y is flipped board y): within the pen's
+    # half width, a pixel and the trace error; a wrong flip or offset would be centimetres off.
+    ink = image < 128
+    board_xy = _ink_on_board(image, lower, scale, run.board)
+    assert np.percentile(distance_to_polylines(board_xy, run.result.planned_strokes), 99) < 0.001
+    # Cropped: the ink comes within the margin (and half a pen) of every side of the picture.
+    rows, cols = np.flatnonzero(ink.any(axis=1)), np.flatnonzero(ink.any(axis=0))
+    slack = (CROP_MARGIN_MM + PEN_WIDTH_MM) * scale
+    assert rows[0] < slack and cols[0] < slack
+    assert image.shape[0] - 1 - rows[-1] < slack and image.shape[1] - 1 - cols[-1] < slack
+    # The line is about as wide as the pen: inked area over drawn length.
+    width_mm = ink.sum() / scale**2 / run.metrics["pen_down_mm"]
+    assert 0.6 * PEN_WIDTH_MM < width_mm < 1.6 * PEN_WIDTH_MM
+
+
+def test_uncropped_png_is_the_whole_board(run):
+    png = drawing_png(run.result, run.board, px_per_mm=4, crop=False)
     image = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_GRAYSCALE)
     assert image.shape == (round(run.board.height * 4e3), round(run.board.width * 4e3))
     ink = image < 128
     assert 0.001 < ink.mean() < 0.1
-    # Ink pixels map back near the planned strokes (picture y is flipped board y): within the pen's
-    # half width (0.25 mm), a pixel (0.25 mm) and the trace error; a wrong flip would be centimetres off.
-    ys, xs = np.nonzero(ink)
-    board_xy = np.column_stack([(xs + 0.5) / 4e3, run.board.height - (ys + 0.5) / 4e3])
+    board_xy = _ink_on_board(image, np.zeros(2), 4.0, run.board)
     assert np.percentile(distance_to_polylines(board_xy, run.result.planned_strokes), 99) < 0.001
-    assert np.array_equal(drawing_image(run.result, run.board, px_per_mm=4), image)
+    with_planned = drawing_image(run.result, run.board, include_planned=True)
+    assert ((with_planned > 128) & (with_planned < 255)).any()  # the grey planned layer
 
 
 def test_targets_press_into_the_paper_and_lift_clear():
@@ -139,3 +176,11 @@ def test_model_builds_for_a_calibrated_tilted_board():
     np.testing.assert_allclose(board.matrix, h, atol=1e-12)
     model = build_model(board)
     assert model.ngeom > 5
+
+
+@pytest.mark.parametrize("width_px", [2.0, 3.7, 5.0, 7.4, 9.0])
+def test_cv2_thickness_draws_lines_about_that_wide(width_px):
+    line = [np.array([[5.0, 20.0], [95.0, 20.0]])]
+    image = rasterize(line, size=(100, 40), scale=1.0, thickness=cv2_thickness(width_px))
+    measured = (255 - image[:, 50].astype(float)).sum() / 255  # ink across the line, in pixels
+    assert abs(measured - width_px) <= 1.05

@@ -22,6 +22,7 @@ from app.simulation.mjcf import (
     pen_tilt_deg,
     site_positions,
 )
+from app.kinematics import link_frames
 from app.simulation.plan import PEN_DRAWING_POSTURE, pen_ik
 
 
@@ -119,17 +120,79 @@ def test_drawing_posture_holds_the_pen_vertical_over_the_area_centre(model):
     target = board.to_torso([[(x0 + x1) / 2, (y0 + y1) / 2, Pen().tip_radius - 0.002]])[0]
     assert pen_tilt_deg(model, PEN_DRAWING_POSTURE, board)[0] < 0.1
     np.testing.assert_allclose(site_positions(model, PEN_DRAWING_POSTURE)[0], target, atol=1e-3)
+    # Zero yaws: the planar arm of plan.py, whose pen is vertical where RShoulderPitch is 0.
+    assert PEN_DRAWING_POSTURE[2] == PEN_DRAWING_POSTURE[4] == 0.0
+
+
+@pytest.mark.parametrize("pen", [Pen(), Pen(length=0.07), Pen(axis=(0.3, -0.2, -1.0), length=0.05),
+                                 Pen(spring=0.0)], ids=["default", "long", "slanted", "rigid"])
+def test_pen_tool_offset_is_the_compiled_models_pen_tip_site(pen):
+    """The kinematics' FK with Pen.tool_offset and MuJoCo's pen_tip site agree at random poses."""
+    fk = pytest.importorskip("app.kinematics").fk
+    model = build_model(pen=pen)
+    q = np.random.default_rng(7).uniform(nao.LOWER, nao.UPPER, size=(300, 5))
+    np.testing.assert_allclose(site_positions(model, q), fk(q, pen.tool_offset), atol=1e-9)
+
+
+def test_pen_ik_puts_the_mujoco_pen_tip_on_the_targets(model):
+    board = BoardPlacement()
+    rng = np.random.default_rng(8)
+    x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
+    targets = board.to_torso(np.column_stack([rng.uniform(x0, x1, 400), rng.uniform(y0, y1, 400),
+                                              rng.uniform(-0.001, 0.011, 400)]))
+    result = pen_ik(targets)
+    assert result.reachable.all()
+    np.testing.assert_allclose(site_positions(model, result.angles), targets, atol=1e-5)
+    assert np.all((result.angles >= nao.LOWER) & (result.angles <= nao.UPPER))
+
+
+def _area_grid(margin: float = 0.0, n: tuple[int, int] = (17, 21)) -> np.ndarray:
+    x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
+    xs = np.linspace(x0 - margin, x1 + margin, n[0])
+    ys = np.linspace(y0 - margin, y1 + margin, n[1])
+    return np.array([[x, y] for x in xs for y in ys])
+
+
+def test_default_drawing_area_holds_a_portrait_face_and_sits_on_the_board():
+    x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
+    assert x1 - x0 >= 0.078 and y1 - y0 >= 0.10  # width (board x) and height (board y)
+    assert (x1 - x0) / (y1 - y0) == pytest.approx(200 / 260, rel=1e-3)  # the face frame's aspect
+    board = BoardPlacement()
+    corners = np.array([[x0, y0], [x1, y1]])
+    assert board.contains(corners, margin=0.01).all()
+    torso = board.to_torso(_area_grid())
+    assert torso[:, 0].min() >= 0.07  # clear of the chest
+    np.testing.assert_allclose(torso[:, 2], board.origin[2])  # a level table
 
 
 def test_default_drawing_area_is_reachable_on_the_paper_and_at_lift_height(model):
-    pytest.importorskip("app.kinematics.ik")
     board = BoardPlacement()
     pen = Pen()
-    x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
-    xs, ys = np.linspace(x0, x1, 7), np.linspace(y0, y1, 4)
     for z in (pen.tip_radius - 0.002, pen.tip_radius + 0.010):
-        grid = np.array([[x, y, z] for x in xs for y in ys])
-        for point in board.to_torso(grid):  # each point on its own: no help from a path
-            result = pen_ik(point[None], model, pen)
-            assert result.position_error[0] < 1e-4, point
-            assert pen_tilt_deg(model, result.angles, board)[0] < 20
+        points = board.to_torso(np.column_stack([_area_grid(), np.full(17 * 21, z)]))
+        for point in points[::7]:  # each point on its own: no help from a path
+            result = pen_ik(point[None], pen)
+            assert result.position_error[0] <= 1e-5, point
+        whole = pen_ik(points, pen)
+        assert whole.reachable.all()
+        np.testing.assert_allclose(site_positions(model, whole.angles), points, atol=1e-5)
+        tilt = pen_tilt_deg(model, whole.angles, board)
+        if z < 0:  # on the paper: vertical over most of the area, leaning toward its corners (board.py)
+            assert np.median(tilt) < 1.0 and np.percentile(tilt, 95) < 20 and tilt.max() < 26
+        else:  # lifted 10 mm, the arm pitches up a little
+            assert np.median(tilt) < 5.0 and tilt.max() < 35
+        # The hand stays well above the paper, the elbow beside the body.
+        frames = link_frames(whole.angles)
+        assert (board.to_board(frames[:, -1, :3, 3])[:, 2] > 0.03).all()
+        assert (frames[:, 2, 1, 3] < -0.085).all()
+
+
+def test_a_ring_around_the_default_drawing_area_is_reachable_too():
+    board = BoardPlacement()
+    ring = _area_grid(margin=0.003, n=(30, 36))
+    inside = board.contains(ring, margin=0.0)
+    x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
+    outer = ~((ring[:, 0] > x0) & (ring[:, 0] < x1) & (ring[:, 1] > y0) & (ring[:, 1] < y1))
+    assert inside.all() and outer.sum() > 50
+    points = board.to_torso(np.column_stack([ring[outer], np.full(outer.sum(), Pen().tip_radius - 0.002)]))
+    assert pen_ik(points).reachable.all()

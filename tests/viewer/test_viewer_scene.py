@@ -9,6 +9,7 @@ import threading
 import msgspec
 import numpy as np
 import pytest
+import rich
 import viser.transforms as vtf
 import zstandard
 
@@ -131,3 +132,14 @@ def test_concurrent_recordings_do_not_collide(run):
         t.join(timeout=120)
     assert not errors and len(pages) == 2
     assert all("__VISER_EMBED_DATA__" in p for p in pages)
+
+
+def test_recording_prints_nothing_and_restores_the_console(run, capfd):
+    console = rich.get_console()
+    before = console.quiet
+    record_scene(run.result, run.board, max_frames=5)
+    out, err = capfd.readouterr()
+    assert "viser" not in out and "viser" not in err  # neither the banner nor "Server stopped"
+    assert console.quiet == before
+    rich.print("rich prints again")
+    assert "rich prints again" in capfd.readouterr().out
