@@ -2,7 +2,7 @@
 // listed with its row, line, column, value and what is allowed.
 import { type FormEvent, useRef, useState } from "react";
 import { ApiError } from "./api";
-import { ErrorMessage } from "./ui";
+import { ErrorMessage, TableWrap } from "./ui";
 
 export interface RowProblem {
   row?: number;
@@ -84,7 +84,7 @@ export function CsvImport({ id, title, columns, note, run, onImported }: {
 
 function ProblemTable({ problems }: { problems: RowProblem[] }) {
   return (
-    <div className="table-wrap">
+    <TableWrap label="Problems found in the CSV file">
       <table className="problems">
         <caption>
           {problems.length} problem{problems.length === 1 ? "" : "s"} found, by row
@@ -112,6 +112,6 @@ function ProblemTable({ problems }: { problems: RowProblem[] }) {
           ))}
         </tbody>
       </table>
-    </div>
+    </TableWrap>
   );
 }

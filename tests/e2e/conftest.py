@@ -94,9 +94,11 @@ def _new_page(browser, server: Server, viewport: dict):
     context = browser.new_context(base_url=server.url, viewport=viewport, locale="en-GB")
     context.set_default_timeout(10_000)
     page = context.new_page()
-    page.console_errors = []  # type: ignore[attr-defined]
-    page.on("console", lambda m: m.type == "error" and page.console_errors.append(m.text))  # type: ignore[attr-defined]
-    page.on("pageerror", lambda e: page.console_errors.append(str(e)))  # type: ignore[attr-defined]
+    # Uncaught script errors and CSP refusals fail the test at teardown (the page "worked" only by luck).
+    page.broken = []  # type: ignore[attr-defined]
+    page.on("console", lambda m: m.type == "error" and "Content Security Policy" in m.text  # type: ignore[attr-defined]
+            and page.broken.append(m.text))
+    page.on("pageerror", lambda e: page.broken.append(f"uncaught: {e}"))  # type: ignore[attr-defined]
     # Failed API answers, for the failure message of a test that meets one it did not expect.
     page.http_errors = []  # type: ignore[attr-defined]
     page.on("response", lambda r: r.status >= 400 and page.http_errors.append(  # type: ignore[attr-defined]
@@ -109,6 +111,7 @@ def page(browser, server):
     context, page = _new_page(browser, server, DESKTOP)
     yield page
     context.close()
+    assert not page.broken, f"script errors or CSP violations in the console: {page.broken}"
 
 
 @pytest.fixture
@@ -116,6 +119,7 @@ def tablet_page(browser, server):
     context, page = _new_page(browser, server, TABLET)
     yield page
     context.close()
+    assert not page.broken, f"script errors or CSP violations in the console: {page.broken}"
 
 
 @pytest.fixture(scope="session")

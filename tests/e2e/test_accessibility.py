@@ -133,6 +133,21 @@ def test_dialogue_fits_a_tablet(tablet_page: Page, server: Server, axe_source: s
         overflow = page.evaluate("() => document.documentElement.scrollWidth - document.documentElement.clientWidth")
         assert overflow <= 0, f"{step}: the page scrolls sideways by {overflow}px on a 768 px tablet"
         check(page, axe_source, f"tablet-dialogue-{step.replace('_', '-')}", found)
+    api_statement(server, case_id, S1)
     page.goto(f"/cases/{case_id}")
+    expect(page.locator("li.statement")).to_have_count(1)
     check(page, axe_source, "tablet-case", found)
+    screens = ["/records"]
+    if has_endpoint(server, "post", "/api/cases/{case_id}/search"):
+        screens.append(f"/cases/{case_id}/search")
+    for path in screens:
+        page.goto(path)
+        if "search" in path:
+            page.get_by_role("button", name="Search", exact=True).click()
+            expect(page.locator("ol.matches > li").first).to_be_visible(timeout=30_000)
+        else:
+            expect(page.locator("table.records tbody tr").first).to_be_visible()
+        overflow = page.evaluate("() => document.documentElement.scrollWidth - document.documentElement.clientWidth")
+        assert overflow <= 0, f"{path}: the page scrolls sideways by {overflow}px on a 768 px tablet"
+        check(page, axe_source, "tablet-" + ("search-results" if "search" in path else "records"), found)
     assert not found, f"serious/critical axe violations: {found}"

@@ -159,6 +159,11 @@ def test_statement_by_mouse(page: Page, server: Server, vocabulary: dict) -> Non
     assert status == 200 and draft is None
     assert web_storage(page) == {"local": {}, "session": {}}
 
+    # The next witness of the same case gives a separate statement, with the next free label.
+    page.get_by_role("button", name="Take another witness's statement").click()
+    expect(page.get_by_label("Witness label")).to_have_value("Witness A")
+    expect(page.locator("h2.question")).to_have_text("Who is giving this statement?")
+
 
 def test_statement_by_keyboard_only(page: Page, server: Server, vocabulary: dict) -> None:
     case_id, reference = api_case(server)

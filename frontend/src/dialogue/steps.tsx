@@ -3,7 +3,7 @@ import { type FormEvent, type KeyboardEvent, useEffect, useRef, useState } from 
 import { call } from "../api";
 import { compositeSvg } from "../client/sdk.gen";
 import { canListen, listenOnce } from "../speech";
-import { ErrorMessage } from "../ui";
+import { ErrorMessage, TableWrap } from "../ui";
 import { type Choice, choiceOf, dialogueAttributes, useVocabulary } from "../vocabulary";
 import { Robot } from "./Robot";
 import { CONFIDENCE_LABELS, type DialogueState, toStatement } from "./state";
@@ -179,7 +179,8 @@ export function ReviewStep({ state, choicesOf, onChange, onBack, onSubmit, busy,
     <div className="step">
       <Robot sayKey="review" says="Thank you. Here is everything you told me. Please check each answer before the statement is submitted." />
       <h2 className="question">Review the statement</h2>
-      <div className="table-wrap">
+      <div className="review-layout">
+      <TableWrap label="Answers to review">
         <table className="review">
           <caption className="sr-only">Answers of {state.witness}</caption>
           <thead>
@@ -257,13 +258,14 @@ export function ReviewStep({ state, choicesOf, onChange, onBack, onSubmit, busy,
             })}
           </tbody>
         </table>
-      </div>
+      </TableWrap>
       {composite ? (
         <figure className="card review-composite">
           <img src={composite} alt="Composite face built from the answers above" width={200} height={260} />
           <figcaption>The composite of these answers (unknown ones drawn neutral)</figcaption>
         </figure>
       ) : null}
+      </div>
       {missing.length > 0 ? (
         <p className="notice">
           Not asked yet: {missing.map((a) => a.label).join(", ")}. They will be stored as unknown.

@@ -4,7 +4,7 @@ import { call } from "../api";
 import type { UserOut } from "../client/types.gen";
 import { createUser, listUsers, updateUser } from "../client/sdk.gen";
 import { type Role, useSession } from "../session";
-import { ErrorMessage, formatDate, Loading, PageTitle, useAsync } from "../ui";
+import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap, useAsync } from "../ui";
 
 const ROLES: Role[] = ["officer", "analyst", "admin"];
 
@@ -33,7 +33,7 @@ export function AccountsPage() {
       <ErrorMessage error={users.error} />
       {users.loading && !users.data ? <Loading what="accounts" /> : null}
       {users.data ? (
-        <div className="table-wrap">
+        <TableWrap label="Accounts">
           <table>
             <caption className="sr-only">Accounts</caption>
             <thead>
@@ -52,7 +52,7 @@ export function AccountsPage() {
               ))}
             </tbody>
           </table>
-        </div>
+        </TableWrap>
       ) : null}
     </section>
   );

@@ -3,7 +3,7 @@ import { type FormEvent, useState } from "react";
 import { call } from "../api";
 import type { ChainOut } from "../client/types.gen";
 import { listAuditEvents, verifyAuditChain } from "../client/sdk.gen";
-import { ErrorMessage, formatDate, Loading, PageTitle, Pager, useAsync } from "../ui";
+import { ErrorMessage, formatDate, Loading, Pager, PageTitle, TableWrap, useAsync } from "../ui";
 
 const PAGE = 50;
 const FIELDS = [
@@ -97,7 +97,7 @@ export function AuditPage() {
       {events.loading && !events.data ? <Loading what="the audit trail" /> : null}
       {events.data ? (
         <>
-          <div className="table-wrap">
+          <TableWrap label="Audit events">
             <table className="audit">
               <caption className="sr-only">Audit events, newest first</caption>
               <thead>
@@ -134,7 +134,7 @@ export function AuditPage() {
                 ))}
               </tbody>
             </table>
-          </div>
+          </TableWrap>
           {events.data.items.length === 0 ? <p>No event matches.</p> : null}
           <Pager offset={offset} limit={PAGE} total={events.data.total} onChange={setOffset} label="Pages of audit events" />
         </>

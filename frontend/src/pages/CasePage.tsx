@@ -4,7 +4,7 @@ import type { StatementOut } from "../client/types.gen";
 import { getCase, getDraft, listCaseSearches, listStatements, updateCase } from "../client/sdk.gen";
 import { createSketch, createSketchFromPhoto, listSketches } from "../pending";
 import { Link, navigate } from "../router";
-import { ErrorMessage, formatDate, Loading, PageTitle, useAsync } from "../ui";
+import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap, useAsync } from "../ui";
 import { dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 import { CONFIDENCE_LABELS } from "../dialogue/state";
 
@@ -145,7 +145,7 @@ function CaseSearches({ caseId }: { caseId: number }) {
       {missing ? <p className="muted">The service does not keep a search history yet.</p> : <ErrorMessage error={searches.error} />}
       {searches.data && searches.data.length === 0 ? <p>No search yet.</p> : null}
       {searches.data && searches.data.length > 0 ? (
-        <div className="table-wrap">
+        <TableWrap label="Searches of this case">
           <table>
             <caption className="sr-only">Searches of this case</caption>
             <thead>
@@ -171,7 +171,7 @@ function CaseSearches({ caseId }: { caseId: number }) {
               ))}
             </tbody>
           </table>
-        </div>
+        </TableWrap>
       ) : null}
     </>
   );

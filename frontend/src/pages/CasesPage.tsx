@@ -3,7 +3,7 @@ import { call } from "../api";
 import { createCase, listCases } from "../client/sdk.gen";
 import { Link, navigate } from "../router";
 import { useSession } from "../session";
-import { ErrorMessage, formatDate, Loading, PageTitle, useAsync } from "../ui";
+import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap, useAsync } from "../ui";
 
 export function CasesPage() {
   const { can } = useSession();
@@ -38,7 +38,7 @@ export function CasesPage() {
       {cases.loading && !cases.data ? <Loading what="cases" /> : null}
       {cases.data && cases.data.length === 0 ? <p>No cases yet. Use “New case” to open one.</p> : null}
       {cases.data && cases.data.length > 0 ? (
-        <div className="table-wrap">
+        <TableWrap label="Cases">
           <table>
             <caption className="sr-only">Cases</caption>
             <thead>
@@ -68,7 +68,7 @@ export function CasesPage() {
               ))}
             </tbody>
           </table>
-        </div>
+        </TableWrap>
       ) : null}
     </section>
   );

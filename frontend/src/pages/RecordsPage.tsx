@@ -5,7 +5,7 @@ import type { PersonOut } from "../client/types.gen";
 import { addPersonPhoto, createPerson, deletePerson, importPersons, listPersons, personHistory, restorePerson, updatePerson } from "../client/sdk.gen";
 import { CsvImport } from "../CsvImport";
 import { useSession } from "../session";
-import { ErrorMessage, formatDate, Loading, PageTitle, Pager, useAsync } from "../ui";
+import { ErrorMessage, formatDate, Loading, Pager, PageTitle, TableWrap, useAsync } from "../ui";
 import { type Attribute, dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 
 const PAGE = 25;
@@ -162,7 +162,7 @@ export function RecordsPage() {
       {page.loading && !page.data ? <Loading what="records" /> : null}
       {page.data ? (
         <>
-          <div className="table-wrap">
+          <TableWrap label="Records">
             <table className="records">
               <caption className="sr-only">Records, page {Math.floor(offset / PAGE) + 1}</caption>
               <thead>
@@ -184,7 +184,7 @@ export function RecordsPage() {
                 ))}
               </tbody>
             </table>
-          </div>
+          </TableWrap>
           {page.data.items.length === 0 ? <p>No record matches these filters.</p> : null}
           <Pager offset={offset} limit={PAGE} total={page.data.total} onChange={setOffset} label="Pages of records" />
         </>

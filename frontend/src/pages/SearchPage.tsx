@@ -7,7 +7,7 @@ import { correctStatement, getCase, listSearchMethods, listStatements, search as
 import { CONFIDENCE_LABELS } from "../dialogue/state";
 import { createSketch, personComposite } from "../pending";
 import { Link, navigate, useLocation } from "../router";
-import { ErrorMessage, Loading, PageTitle, useAsync } from "../ui";
+import { ErrorMessage, Loading, PageTitle, TableWrap, useAsync } from "../ui";
 import { type Attribute, type Choice, choiceOf, choicesFor, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
 
 const PAGE_SIZES = [10, 20, 30];
@@ -202,7 +202,7 @@ function Refine({ vocabulary, attributes, statements, edits, setEdits, choices }
     <details className="refine">
       <summary>Change answers and search again</summary>
       <p className="muted">A changed answer is used for this search only; the statement itself stays as the witness gave it.</p>
-      <div className="table-wrap">
+      <TableWrap label="Answers used by the search">
         <table>
           <thead>
             <tr>
@@ -258,7 +258,7 @@ function Refine({ vocabulary, attributes, statements, edits, setEdits, choices }
             })}
           </tbody>
         </table>
-      </div>
+      </TableWrap>
     </details>
   );
 }

@@ -3,7 +3,7 @@
 import { useEffect, useState } from "react";
 import { cancelSketch, getSketch, type SketchOut, sketchFile } from "../pending";
 import { Link } from "../router";
-import { ErrorMessage, formatDate, Loading, PageTitle } from "../ui";
+import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap } from "../ui";
 
 const POLL_MS = 1000;
 const UNITS: Record<string, string> = { mm: "mm", _s: "s", _deg: "°", _rad: "rad" };
@@ -154,7 +154,7 @@ function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
   return (
     <div className="card">
       <h2>Figures</h2>
-      <div className="table-wrap">
+      <TableWrap label="Figures of the drawing">
         <table className="metrics">
           <caption className="sr-only">Figures of the simulated drawing</caption>
           <tbody>
@@ -166,7 +166,7 @@ function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
             ))}
           </tbody>
         </table>
-      </div>
+      </TableWrap>
       {nested.map((k) => (
         <details key={k}>
           <summary>{k.replace(/_/g, " ")}</summary>

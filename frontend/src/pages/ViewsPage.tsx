@@ -3,7 +3,7 @@ import { type FormEvent, useState } from "react";
 import { call } from "../api";
 import { deleteView, importViews, listViews } from "../client/sdk.gen";
 import { CsvImport } from "../CsvImport";
-import { ErrorMessage, formatDate, Loading, PageTitle, Pager, useAsync } from "../ui";
+import { ErrorMessage, formatDate, Loading, Pager, PageTitle, TableWrap, useAsync } from "../ui";
 import { dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 
 const PAGE = 25;
@@ -92,7 +92,7 @@ export function ViewsPage() {
       {views.loading && !views.data ? <Loading what="training views" /> : null}
       {views.data ? (
         <>
-          <div className="table-wrap">
+          <TableWrap label="Training views">
             <table>
               <caption className="sr-only">Training views</caption>
               <thead>
@@ -130,7 +130,7 @@ export function ViewsPage() {
                 ))}
               </tbody>
             </table>
-          </div>
+          </TableWrap>
           {views.data.items.length === 0 ? <p>No training view matches.</p> : null}
           <Pager offset={offset} limit={PAGE} total={views.data.total} onChange={setOffset} label="Pages of training views" />
         </>
