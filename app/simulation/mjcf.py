@@ -28,12 +28,14 @@ silently shrinks every URDF range to a sliver.
 
 Pen design (how a drawing point becomes an IK target): the pen is fixed in the hand (but for its
 few millimetres of give along its own axis), `length` metres along `axis` (r_gripper frame, default
--z: out of the bottom of the fist, pointing down when the arm is held forward; 4 cm, which leaves
-the widest reachable band on a table level with the torso origin). Its tip is therefore a fixed
-point of the hand: the tool point in the r_wrist frame is GRIPPER_OFFSET + length * axis
-(`Pen.tool_offset`, with y = 0 like GRIPPER_OFFSET). Position-only IK of that tool point puts the
-tip on the drawing point whatever the hand's orientation; the orientation follows from the IK's
-posture term, and the pen tilt from the board normal is measured (`pen_tilt_deg`), not imposed.
+-z: out of the bottom of the fist, pointing down when the arm is held forward; 4 cm). Its tip is
+therefore a fixed point of the hand: the tool point in the r_wrist frame is GRIPPER_OFFSET +
+length * axis (`Pen.tool_offset`; the pen's slide joint rests on its stop at 0, where the tip site
+is exactly that point). `app.kinematics.solve_ik(..., tool_offset=pen.tool_offset)` puts the tip on
+the drawing point whatever the hand's orientation; the orientation follows from the IK's posture
+term (plan.py), and the pen tilt from the board normal is measured (`pen_tilt_deg`), not imposed.
+The default table height (board.py) is chosen for this pen: 4.9 cm, where the hand moves in the
+shoulder's horizontal plane with the pen vertical.
 
 Time step: 2 ms with the implicitfast integrator (the servo damping is integrated implicitly). The
 drawn trace is the same as at 0.5 ms to within 0.01 mm (tests/benchmarks/bench_simulation.py);

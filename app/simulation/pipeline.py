@@ -2,8 +2,9 @@
 
 `simulate_drawing` returns everything a job stores: the contract's metrics (`strokes`, `pen_down_mm`,
 `pen_up_mm`, `ik_max_error_mm`, `trace_mean_error_mm`, `trace_max_error_mm`, `draw_time_s`, plus
-coverage, contact checks, pen tilt and wall times), trajectory.json (`to_naoqi`), drawing.svg / PNG
-(`app.simulation.output`) and, on request, the recorded 3-D view (`app.viewer.scene.record_scene`).
+coverage, contact checks, pen tilt (largest and mean while drawing) and wall times),
+trajectory.json (`to_naoqi`), drawing.svg / PNG (`app.simulation.output`) and, on request, the
+recorded 3-D view (`app.viewer.scene.record_scene`).
 """
 
 from __future__ import annotations
@@ -67,6 +68,7 @@ def simulate_drawing(strokes: Sequence[np.ndarray], board: BoardPlacement | None
         "ik_max_error_mm": float(plan.ik_error.max() * 1e3),
         "ik_unreachable": plan.unreachable,
         "pen_tilt_max_deg": float(tilt.max()),
+        "pen_tilt_mean_deg": float(tilt.mean()),
         "keyframes": len(trajectory.times),
         "ik_wall_s": t1 - t0,
         "timing_wall_s": t2 - t1,

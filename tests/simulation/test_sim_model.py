@@ -196,3 +196,18 @@ def test_a_ring_around_the_default_drawing_area_is_reachable_too():
     assert inside.all() and outer.sum() > 50
     points = board.to_torso(np.column_stack([ring[outer], np.full(outer.sum(), Pen().tip_radius - 0.002)]))
     assert pen_ik(points).reachable.all()
+
+
+def test_default_drawing_area_is_what_place_drawing_finds_for_the_pen_tip():
+    """board.py's recipe, rerun: the largest face-aspect rectangle with a 3 mm ring, pen within 30 deg."""
+    from app.kinematics import Board, place_drawing
+
+    board, pen = BoardPlacement(), Pen()
+    contact = Board(board.to_torso([[0.0, 0.0, pen.tip_radius - 0.002]])[0], board.x_axis, board.y_axis)
+    found = place_drawing((200.0, 260.0), board=contact, margin=0.003, step=0.0025,
+                          tool_offset=pen.tool_offset, posture=PEN_DRAWING_POSTURE, tool_axis=pen.axis,
+                          max_tilt=np.radians(30))
+    x0, y0, x1, y1 = DEFAULT_DRAWING_AREA
+    area = np.array([x1 - x0, y1 - y0])
+    np.testing.assert_allclose(found.size, area, rtol=0.02)
+    np.testing.assert_allclose(found.offset + found.size / 2, [(x0 + x1) / 2, (y0 + y1) / 2], atol=0.002)
