@@ -107,10 +107,17 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
                 <figcaption>Composite (the chosen prototypes)</figcaption>
               </figure>
             ) : null}
-            {has("drawing.svg") ? (
+            {has("drawing.png") || has("drawing.svg") ? (
               <figure className="card">
-                <img src={sketchFile(job.id, "drawing.svg")} alt="The drawing the simulated NAO arm made with its pen" width={300} height={390} />
-                <figcaption>What the arm drew (the whole board, true to scale)</figcaption>
+                <img
+                  src={sketchFile(job.id, has("drawing.png") ? "drawing.png" : "drawing.svg")}
+                  alt="The drawing the simulated NAO arm made with its pen"
+                  width={300}
+                  height={390}
+                />
+                <figcaption>
+                  What the arm drew{has("drawing.png") ? " (cropped to the ink)" : " (the whole board, true to scale)"}
+                </figcaption>
               </figure>
             ) : null}
             {has("strokes.svg") ? (
