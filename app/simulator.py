@@ -3,9 +3,51 @@
 The thesis tested its methods on views that volunteers gave of photographed persons, in two test cases
 (section 3.3.3.3, "Result and Discussion"; section 3.3.3.4, "Results and discussions"): ``viewed``, the
 photograph in front of the witness, and ``forensic``, the photograph shown one day before. That data is
-not available, so ``python -m app evaluate`` and the benchmarks run on this simulation instead. Every
-parameter below was chosen, with the reason next to it, before any method was measured on it, and none
-was changed afterwards to move a method's figures. Everything is deterministic from the seed.
+not available, so ``python -m app evaluate`` and the benchmarks run on this simulation instead.
+Everything is deterministic from the seed. Two presets (``SimulatorParams``; ``simulate_population(...,
+params="calibrated" | "first_principles")``, and every view of a population uses its preset):
+
+- ``first_principles`` ("harsh"): every parameter documented below, chosen with the reason next to it
+  before any method was measured on it, and never changed since.
+- ``calibrated``, the default: the same model with two knobs per condition (``CalibrationKnobs``)
+  fitted so that the thesis's OWN methods reproduce the thesis's OWN figures on its real witnesses
+  (``app.simulator_calibration``). The first-principles witnesses are far noisier than the thesis's:
+  on them the thesis's rough-set method reaches top-10 70 % viewed / 40 % forensic against the 92.29 /
+  89.36 % it reports, and the query's +-5 year / +-5 cm filter loses 61 / 71 % of the true persons
+  against 2.33 / 8.42 %.
+
+Calibrated preset. ``categorical`` multiplies every categorical error probability of a condition
+(P(facial answer wrong) = k (1 - min(accuracy x skill, 0.98)); gender errors), ``interval`` every age
+and height error magnitude (noise and witness-bias SDs, regression to the middle, gross-error rate);
+the viewed knobs also scale the population's perception (shift probabilities, perceived age/height
+offset SDs). Unchanged: marginals, error shapes (similar categories, prototype pull, tone steps),
+don't-know rates, confidences, rounding habits. Targets: the results texts of sections 3.3.3.3 /
+3.3.3.4 (roughset top-1 / top-10, query false negatives; the conclusion's 92.67 / 73.83 and 2.3 / 3.8
+come without counts). Fit: interval by bisection on the query FN, categorical by minimum chi-square
+over the three figures (the thesis's binomial errors on 480 / 1200 views plus ours), on 300 persons x
+(5 training + 2 test) views; rough sets on calibration seeds 7001, 7011, ..., 7051 (3,600 test
+views), the FN on 24 seeds 7001-7231 (50,400 views); none is an evaluation seed and no other method
+was run. Produced by ``python -m app.simulator_calibration`` (4 min on this machine, 2 CPU min):
+
+=========  ===========  ========  ===============  ================  ===============  =====
+condition  categorical  interval  roughset top-1   roughset top-10   query FN         chi2
+=========  ===========  ========  ===============  ================  ===============  =====
+viewed     0.840        0.302     64.47 (60.32)    90.22 (92.29)     2.35 (2.33)      5.6
+forensic   0.580        0.297     53.72 (47.28)    84.94 (89.36)     8.37 (8.42)      15.7
+=========  ===========  ========  ===============  ================  ===============  =====
+
+(thesis in brackets; first principles on the same seeds: 34.94 / 70.31 / 60.97 viewed, 11.94 / 39.81
+/ 71.13 forensic). The FN is matched; the rough-set pair is not, in the same direction in both cases:
+on the thesis's witnesses the true person is less often first but more often in the top 10 than one
+error scale can give (residuals +4.2 / -2.1 points viewed, +6.4 / -4.4 forensic, 1-3 of the thesis's
+own standard errors). The fit was not forced further. Consequences worth knowing: the calibrated
+forensic facial answers are about as accurate as the viewed ones (face type 0.71 vs 0.71: the
+thesis's forensic figures are only a little below its viewed ones); forensic stays worse through
+don't-knows, gender, age and height; and the query method, not fitted, reaches top-10 96 / 88 %
+against the thesis's 55.2 / 42.0 on its 240-person gallery of another composition (see
+``app.simulator_calibration``).
+
+First-principles parameters (the ``first_principles`` preset).
 
 Population (``simulate_population(n, seed)``), attributes independent unless stated:
 
@@ -60,7 +102,7 @@ with condition parameters ``CONDITIONS[condition]``:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -120,9 +162,9 @@ SIMILAR: dict[str, dict[int, tuple[int, ...]]] = {
     "special_mark": _mark_similar(),
 }
 
-SHIFT_PROBABILITY: dict[str, float] = {key: 0.25 for key in FACIAL_KEYS} | {"special_mark": 0.10}
-PERCEIVED_AGE_SD = 3.0  # years
-PERCEIVED_HEIGHT_SD = 2.0  # cm
+_FP_SHIFT_PROBABILITY: dict[str, float] = {key: 0.25 for key in FACIAL_KEYS} | {"special_mark": 0.10}
+_FP_PERCEIVED_AGE_SD = 3.0  # years
+_FP_PERCEIVED_HEIGHT_SD = 2.0  # cm
 MEAN_AGE_ANCHOR = 30.0  # years: where age estimates regress to
 HEIGHT_MEAN = {0: 171.0, 1: 158.0}  # cm, by gender code
 HEIGHT_SD = {0: 7.0, 1: 6.5}
@@ -150,13 +192,79 @@ class ConditionParameters:
     witness_age_bias_sd: float = 2.0
     witness_height_bias_sd: float = 3.0
     witness_confidence_offset: float = 0.10
+    # Calibration: P(facial answer wrong) = scale x (1 - min(accuracy x skill, 0.98)); 1 = as documented.
+    categorical_error_scale: float = 1.0
+
+    def p_right(self, key: str, skill: np.ndarray | float = 1.0) -> np.ndarray | float:
+        """Chance that a witness of this skill names the perceived value of facial attribute ``key``."""
+        p = np.minimum(self.accuracy[key] * skill, 0.98)
+        if self.categorical_error_scale != 1.0:  # the branch keeps the first-principles draws bit-exact
+            p = np.clip(1 - self.categorical_error_scale * (1 - p), 0.0, 1.0)
+        return p
 
 
-_VIEWED_ACCURACY = {"face_type": 0.65, "face_tone": 0.70, "eye_shape": 0.55, "eyebrow": 0.60, "lip": 0.55,
-                    "nose": 0.50, "special_mark": 0.85}
-CONDITIONS: dict[str, ConditionParameters] = {
+@dataclass(frozen=True)
+class PerceptionParameters:
+    """How faces read to lay witnesses, shared by every witness and condition (the population's part)."""
+
+    shift_probability: dict[str, float]
+    age_sd: float  # years, SD of the perceived-age offset
+    height_sd: float  # cm, SD of the perceived-height offset
+
+
+@dataclass(frozen=True)
+class CalibrationKnobs:
+    """The calibration's knobs for one condition, relative to the first-principles preset.
+
+    ``categorical`` multiplies every categorical error probability of the condition (facial answers,
+    after the witness's skill; gender); ``interval`` multiplies every age and height error magnitude
+    (noise SDs, witness bias SDs, regression to the middle, gross-error rate). The viewed knobs also
+    scale the population's perception (shift probabilities; perceived age/height offset SDs): the
+    population is shared by both conditions, and the viewed case is the one closest to perception
+    itself. Don't-know rates, confidences, rounding habits and the shapes of the errors are unchanged.
+    """
+
+    categorical: float = 1.0
+    interval: float = 1.0
+
+
+@dataclass(frozen=True)
+class SimulatorParams:
+    """One complete, named parameter set of the simulator (a preset)."""
+
+    name: str
+    perception: PerceptionParameters
+    conditions: dict[str, ConditionParameters]
+    knobs: dict[str, CalibrationKnobs]  # per condition, relative to first principles (1, 1 = unchanged)
+
+    @staticmethod
+    def first_principles() -> SimulatorParams:
+        """Every value chosen from the literature before any measurement (the module docstring): harsh."""
+        return FIRST_PRINCIPLES
+
+    @staticmethod
+    def calibrated() -> SimulatorParams:
+        """First principles with the knobs fitted to the thesis's own figures (the default)."""
+        return CALIBRATED
+
+    @staticmethod
+    def preset(name: str | SimulatorParams | None) -> SimulatorParams:
+        """The preset called ``name`` (None = the default); a SimulatorParams passes through."""
+        if isinstance(name, SimulatorParams):
+            return name
+        if name is None:
+            return DEFAULT_PARAMS
+        try:
+            return PRESETS[name]
+        except KeyError:
+            raise ValueError(f"unknown simulator preset {name!r}; known: {', '.join(PRESETS)}") from None
+
+
+_FP_VIEWED_ACCURACY = {"face_type": 0.65, "face_tone": 0.70, "eye_shape": 0.55, "eyebrow": 0.60, "lip": 0.55,
+                       "nose": 0.50, "special_mark": 0.85}
+_FP_CONDITIONS: dict[str, ConditionParameters] = {
     "viewed": ConditionParameters(
-        accuracy=_VIEWED_ACCURACY,
+        accuracy=_FP_VIEWED_ACCURACY,
         unknown={"gender": 0.003, "age": 0.01, "height_cm": 0.08, "special_mark": 0.02}
         | {key: 0.04 for key in FACIAL_KEYS if key != "special_mark"},
         gender_error=0.005, prototype_pull=0.0, similar_error=0.7,
@@ -165,7 +273,7 @@ CONDITIONS: dict[str, ConditionParameters] = {
         sure_if_right=0.80, sure_if_wrong=0.45,
     ),
     "forensic": ConditionParameters(
-        accuracy={key: value - 0.15 for key, value in _VIEWED_ACCURACY.items()},
+        accuracy={key: value - 0.15 for key, value in _FP_VIEWED_ACCURACY.items()},
         unknown={"gender": 0.01, "age": 0.05, "height_cm": 0.15, "special_mark": 0.10}
         | {key: 0.15 for key in FACIAL_KEYS if key != "special_mark"},
         gender_error=0.02, prototype_pull=0.15, similar_error=0.7,
@@ -174,6 +282,52 @@ CONDITIONS: dict[str, ConditionParameters] = {
         sure_if_right=0.70, sure_if_wrong=0.40,
     ),
 }
+FIRST_PRINCIPLES = SimulatorParams(
+    "first_principles",
+    PerceptionParameters(_FP_SHIFT_PROBABILITY, _FP_PERCEIVED_AGE_SD, _FP_PERCEIVED_HEIGHT_SD),
+    _FP_CONDITIONS,
+    {condition: CalibrationKnobs() for condition in _FP_CONDITIONS},
+)
+
+
+def scaled_params(knobs: dict[str, CalibrationKnobs], name: str = "scaled") -> SimulatorParams:
+    """The first-principles preset with ``knobs`` per condition applied (see ``CalibrationKnobs``)."""
+    conditions = {}
+    for condition, base in FIRST_PRINCIPLES.conditions.items():
+        k = knobs.get(condition, CalibrationKnobs())
+        c, i = k.categorical, k.interval
+        if c <= 0 or i <= 0:
+            raise ValueError(f"calibration knobs must be positive, got {k}")
+        conditions[condition] = replace(
+            base, gender_error=min(c * base.gender_error, 0.5),
+            categorical_error_scale=c * base.categorical_error_scale,
+            age_sd_intercept=i * base.age_sd_intercept, age_sd_slope=i * base.age_sd_slope,
+            age_regression=i * base.age_regression, age_gross_error=min(i * base.age_gross_error, 1.0),
+            height_sd=i * base.height_sd, height_regression=i * base.height_regression,
+            witness_age_bias_sd=i * base.witness_age_bias_sd, witness_height_bias_sd=i * base.witness_height_bias_sd)
+    viewed = knobs.get("viewed", CalibrationKnobs())
+    base_p = FIRST_PRINCIPLES.perception
+    perception = PerceptionParameters(
+        {key: min(viewed.categorical * p, 1.0) for key, p in base_p.shift_probability.items()},
+        viewed.interval * base_p.age_sd, viewed.interval * base_p.height_sd)
+    return SimulatorParams(name, perception, conditions,
+                           {condition: knobs.get(condition, CalibrationKnobs()) for condition in conditions})
+
+
+# CALIBRATED_KNOBS: see the module docstring ("Calibrated preset") for the run that produced them.
+CALIBRATED_KNOBS: dict[str, CalibrationKnobs] = {
+    "viewed": CalibrationKnobs(categorical=0.84, interval=0.302),
+    "forensic": CalibrationKnobs(categorical=0.58, interval=0.297),
+}
+CALIBRATED = scaled_params(CALIBRATED_KNOBS, "calibrated")
+PRESETS: dict[str, SimulatorParams] = {"calibrated": CALIBRATED, "first_principles": FIRST_PRINCIPLES}
+DEFAULT_PRESET = "calibrated"
+DEFAULT_PARAMS = PRESETS[DEFAULT_PRESET]
+# The default preset's values under their old module-level names.
+CONDITIONS: dict[str, ConditionParameters] = DEFAULT_PARAMS.conditions
+SHIFT_PROBABILITY: dict[str, float] = DEFAULT_PARAMS.perception.shift_probability
+PERCEIVED_AGE_SD = DEFAULT_PARAMS.perception.age_sd
+PERCEIVED_HEIGHT_SD = DEFAULT_PARAMS.perception.height_sd
 
 
 def _similar_table(key: str) -> tuple[np.ndarray, np.ndarray]:
@@ -213,6 +367,7 @@ class Population:
     perceived_age_offset: np.ndarray  # float32 years
     perceived_height_offset: np.ndarray  # float32 cm
     seed: int = 0
+    params: SimulatorParams = DEFAULT_PARAMS  # the preset its views are simulated with
 
     def __len__(self) -> int:
         return len(self.gender)
@@ -222,7 +377,7 @@ class Population:
         rows = np.asarray(rows)
         return Population(self.gender[rows], self.age[rows], self.height[rows], self.codes[rows],
                           self.perceived_codes[rows], self.perceived_age_offset[rows],
-                          self.perceived_height_offset[rows], self.seed)
+                          self.perceived_height_offset[rows], self.seed, self.params)
 
     def gallery(self, ids: np.ndarray | None = None) -> Gallery:
         n = len(self)
@@ -274,8 +429,15 @@ def _rows(gender, age, height, codes) -> list[dict[str, Any]]:
     return rows
 
 
-def simulate_population(n: int, seed: int = 0, *, record_unknown: float = 0.0) -> Population:
-    """n person records with the marginals of the module docstring, and their hidden perception."""
+def simulate_population(n: int, seed: int = 0, *, record_unknown: float = 0.0,
+                        params: str | SimulatorParams | None = None) -> Population:
+    """n person records with the marginals of the module docstring, and their hidden perception.
+
+    ``params``: a preset name ("calibrated", the default, or "first_principles") or a SimulatorParams;
+    the population keeps it, and every view of it is simulated with it.
+    """
+    params = SimulatorParams.preset(params)
+    perception = params.perception
     rng = np.random.default_rng(np.random.SeedSequence([seed, 1]))
     gender = (rng.random(n) < 0.5).astype(np.int8)
     age = np.clip(np.round(15 + rng.gamma(2.0, 7.5, n)), 15, 70).astype(np.int16)
@@ -287,14 +449,14 @@ def simulate_population(n: int, seed: int = 0, *, record_unknown: float = 0.0) -
     for j, key in enumerate(FACIAL_KEYS):
         p = np.asarray(FACIAL_DISTRIBUTIONS[key])
         codes[:, j] = rng.choice(len(p), size=n, p=p / p.sum()) + 1
-        shifted = rng.random(n) < SHIFT_PROBABILITY[key]
+        shifted = rng.random(n) < perception.shift_probability[key]
         perceived[:, j] = np.where(shifted, _pick_similar(rng, key, codes[:, j]), codes[:, j])
-    age_offset = rng.normal(0, PERCEIVED_AGE_SD, n).astype(np.float32)
-    height_offset = rng.normal(0, PERCEIVED_HEIGHT_SD, n).astype(np.float32)
+    age_offset = rng.normal(0, perception.age_sd, n).astype(np.float32)
+    height_offset = rng.normal(0, perception.height_sd, n).astype(np.float32)
     if record_unknown > 0:
         blank = rng.random(codes.shape) < record_unknown
         codes[blank] = 0
-    return Population(gender, age, height, codes, perceived, age_offset, height_offset, seed)
+    return Population(gender, age, height, codes, perceived, age_offset, height_offset, seed, params)
 
 
 def _assign_witnesses(rng: np.random.Generator, n: int, per_person: int, witness_offset: int):
@@ -316,11 +478,12 @@ def simulate_views(population: Population, per_person: int, condition: str, seed
     """``per_person`` views of every person under ``condition`` ("viewed" / "forensic").
 
     Different ``witness_offset`` (or seed) values give different witnesses: the evaluation draws its
-    test views from witnesses who gave no training view.
+    test views from witnesses who gave no training view. The parameters are the population's preset.
     """
-    if condition not in CONDITIONS:
-        raise ValueError(f"condition must be one of {', '.join(CONDITIONS)}, got {condition!r}")
-    params = CONDITIONS[condition]
+    conditions = population.params.conditions
+    if condition not in conditions:
+        raise ValueError(f"condition must be one of {', '.join(conditions)}, got {condition!r}")
+    params = conditions[condition]
     rng = np.random.default_rng(np.random.SeedSequence([seed, 2, witness_offset, CONDITION_CODES[condition]]))
     n = len(population)
     person, witness, n_witnesses = _assign_witnesses(rng, n, per_person, witness_offset)
@@ -377,7 +540,7 @@ def simulate_views(population: Population, per_person: int, condition: str, seed
     for j, key in enumerate(FACIAL_KEYS):
         size = len(FACIAL_DISTRIBUTIONS[key])
         target = population.perceived_codes[person, j]
-        right = rng.random(v) < np.minimum(params.accuracy[key] * skill, 0.98)
+        right = rng.random(v) < params.p_right(key, skill)
         if key == "face_tone":
             step = np.where(rng.random(v) < 0.8, 1, 2) * np.where(rng.random(v) < 0.5, -1, 1)
             wrong = target + step
@@ -417,11 +580,11 @@ class PerceptionPosterior:
     height_offset: tuple[np.ndarray, np.ndarray]
 
 
-def _perceived_prior(key: str) -> np.ndarray:
+def _perceived_prior(key: str, perception: PerceptionParameters) -> np.ndarray:
     """Q(perceived | label) of the simulator, (K+1, K+1)."""
     size = len(FACIAL_DISTRIBUTIONS[key])
     q = np.zeros((size + 1, size + 1))
-    shift = SHIFT_PROBABILITY[key]
+    shift = perception.shift_probability[key]
     for label in range(1, size + 1):
         q[label, label] = 1 - shift
         for other in SIMILAR[key][label]:
@@ -440,13 +603,14 @@ def _height_noise(params: ConditionParameters) -> float:
 
 def perception_posterior(population: Population, training: SimulatedViews) -> PerceptionPosterior:
     """Posterior over each person's perceived values given its training views, under the true model."""
-    params = CONDITIONS[training.condition]
+    params = population.params.conditions[training.condition]
+    perception = population.params.perception
     n = len(population)
     p = training.person
     codes = []
     for j, key in enumerate(FACIAL_KEYS):
         table = _answer_table(key, params)
-        log_w = np.log(np.maximum(_perceived_prior(key)[population.codes[:, j]], 1e-300))
+        log_w = np.log(np.maximum(_perceived_prior(key, perception)[population.codes[:, j]], 1e-300))
         a = training.codes[:, j].astype(np.int64)
         known = a > 0
         c = training.confidence[known, 3 + j]
@@ -459,7 +623,7 @@ def perception_posterior(population: Population, training: SimulatedViews) -> Pe
         w = np.exp(log_w - log_w.max(axis=1, keepdims=True))
         codes.append(w / w.sum(axis=1, keepdims=True))
     offsets = []
-    for key, prior_sd in (("age", PERCEIVED_AGE_SD), ("height_cm", PERCEIVED_HEIGHT_SD)):
+    for key, prior_sd in (("age", perception.age_sd), ("height_cm", perception.height_sd)):
         if key == "age":
             known = training.age >= 0
             t = population.age[p[known]].astype(np.float64)
@@ -490,7 +654,7 @@ def oracle_log_likelihood(population: Population, views: SimulatedViews, i: int,
     witness's identity is integrated out approximately (skill 1, biases as extra variance, rounding as
     uniform variance), so both are estimates, not exact bounds.
     """
-    params = CONDITIONS[views.condition]
+    params = population.params.conditions[views.condition]
     n = len(population)
     ll = np.zeros(n)
     conf = views.confidence[i]
@@ -543,7 +707,7 @@ def oracle_log_likelihood(population: Population, views: SimulatedViews, i: int,
 def _answer_table(key: str, params: ConditionParameters) -> np.ndarray:
     """P(answer | perceived value) of the simulator, (K+1, K+1), for witness skill 1."""
     size = len(FACIAL_DISTRIBUTIONS[key])
-    acc = params.accuracy[key]
+    acc = float(params.p_right(key))
     table = np.zeros((size + 1, size + 1))
     prototype = int(np.argmax(FACIAL_DISTRIBUTIONS[key])) + 1
     similar, counts = _similar_table(key)

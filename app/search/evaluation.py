@@ -19,6 +19,11 @@ Reported per method and condition:
 - ``oracle`` and ``oracle_views`` (evaluation only): the simulator's own likelihood with each person's
   hidden perceived values known, or inferred from the same training views under the true model
   (``simulator.oracle_log_likelihood``): a ceiling, and about the best a method could do with the data.
+
+Simulator: ``simulator="calibrated"`` (default; witnesses as noisy as the thesis's own figures say, see
+``app.simulator_calibration``) or ``"first_principles"`` (the harsher preset). Default seed 2024, the
+CLI's; ``run_evaluation_seeds`` repeats the evaluation on ``SPREAD_SEEDS`` (2024, 3024, 4024; no
+calibration seed among them) and reports mean, SD and range, to tell a met target from noise.
 """
 
 from __future__ import annotations
@@ -31,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from app import simulator
+from app import simulator as witness_simulator
 from app.search.gallery import EncodedDescription, Gallery, TrainingViews
 from app.search.methods import QueryMethod, RoughSetMethod, WitnessModel
 from app.search.methods.base import Method, Ranking, top_k_order
@@ -50,14 +55,14 @@ class OracleMethod(Method):
 
     description = "The simulator's own likelihood (a ceiling, evaluation only)."
 
-    def __init__(self, population: simulator.Population, views: simulator.SimulatedViews,
-                 training: simulator.SimulatedViews | None = None):
+    def __init__(self, population: witness_simulator.Population, views: witness_simulator.SimulatedViews,
+                 training: witness_simulator.SimulatedViews | None = None):
         self.population, self.views = population, views
-        self.posterior = simulator.perception_posterior(population, training) if training is not None else None
+        self.posterior = witness_simulator.perception_posterior(population, training) if training is not None else None
         self.name = "oracle" if training is None else "oracle_views"
 
     def rank_views(self, rows: Sequence[int], limit: int) -> Ranking:
-        ll = sum(simulator.oracle_log_likelihood(self.population, self.views, i, self.posterior) for i in rows)
+        ll = sum(witness_simulator.oracle_log_likelihood(self.population, self.views, i, self.posterior) for i in rows)
         order = top_k_order([-ll], limit)
         return Ranking(self.name, order, np.zeros(len(order)), [{} for _ in order], {}, None)
 
@@ -125,6 +130,7 @@ class EvaluationResult:
     train_views: int
     test_views: int
     seed: int
+    simulator: str = witness_simulator.DEFAULT_PRESET  # the simulator preset the views come from
     results: list[MethodResult] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
 
@@ -134,8 +140,11 @@ class EvaluationResult:
             row["top"] = {f"top{k}": v for k, v in row["top"].items()}
         out["thesis_reference"] = THESIS_REFERENCE
         out["thesis_inconsistencies"] = list(THESIS_INCONSISTENCIES)
-        out["simulator"] = {"parameters": {c: asdict(p) for c, p in simulator.CONDITIONS.items()},
-                            "shift_probability": simulator.SHIFT_PROBABILITY}
+        params = witness_simulator.PRESETS.get(self.simulator)
+        out["simulator"] = {"preset": self.simulator} if params is None else {
+            "preset": params.name, "knobs": {c: asdict(k) for c, k in params.knobs.items()},
+            "parameters": {c: asdict(p) for c, p in params.conditions.items()},
+            "perception": asdict(params.perception)}
         return out
 
     def to_json(self) -> dict[str, Any]:
@@ -145,8 +154,9 @@ class EvaluationResult:
     def format_table(self) -> str:
         head = (f"{'method':<26}{'condition':<10}{'n':>5}{'top-1':>8}{'top-10':>8}{'top-20':>8}{'top-30':>8}"
                 f"{'FN':>7}{'kept':>7}{'fit s':>7}{'ms/q':>7}")
-        lines = [f"Simulated gallery: {self.persons} persons, {self.train_views} training + {self.test_views} test "
-                 f"views per person and condition, seed {self.seed} (percentages, cumulative top-k)", head,
+        lines = [f"Simulated gallery ({self.simulator} simulator): {self.persons} persons, {self.train_views} "
+                 f"training + {self.test_views} test views per person and condition, seed {self.seed} "
+                 f"(percentages, cumulative top-k)", head,
                  "-" * len(head)]
         for fused in (False, True):
             rows = [r for r in self.results if r.fused == fused]
@@ -185,27 +195,31 @@ def _score(rankings: list[tuple[Ranking, int]], n: int) -> tuple[dict[int, float
     return {k: v / q for k, v in top.items()}, fn / q, kept / q
 
 
-def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2, seed: int = 20240,
+def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2, seed: int = 2024,
                    methods: Sequence[str | Method] | None = None, conditions: Sequence[str] = ("viewed", "forensic"),
-                   fusion: bool = True, limit: int = 30) -> EvaluationResult:
+                   fusion: bool = True, limit: int = 30,
+                   simulator: str | witness_simulator.SimulatorParams = witness_simulator.DEFAULT_PRESET,
+                   ) -> EvaluationResult:
     """Simulate, fit every method per condition, rank every test view; see the module docstring.
 
     ``methods``: names from ``EVALUATION_METHODS`` or (unfitted) Method instances; default
-    ``DEFAULT_METHODS``. Deterministic for a given seed.
+    ``DEFAULT_METHODS``. ``simulator``: the simulator preset, "calibrated" (default) or
+    "first_principles" (``witness_simulator.PRESETS``). Deterministic for a given seed and preset.
     """
     if persons < 2 or train_views < 0 or test_views < 1:
         raise ValueError("need persons >= 2, train_views >= 0 and test_views >= 1")
+    params = witness_simulator.SimulatorParams.preset(simulator)  # ValueError naming the presets
     factories = _method_factories()
     wanted = list(methods) if methods is not None else list(DEFAULT_METHODS)
     for m in wanted:
         if isinstance(m, str) and m not in factories:
             raise ValueError(f"unknown method {m!r}; known: {', '.join(factories)}")
-    population = simulator.simulate_population(persons, seed)
+    population = witness_simulator.simulate_population(persons, seed, params=params)
     gallery = population.gallery()
-    result = EvaluationResult(persons, train_views, test_views, seed)
+    result = EvaluationResult(persons, train_views, test_views, seed, params.name)
     for condition in conditions:
-        train = simulator.simulate_views(population, train_views, condition, seed=seed + 1, witness_offset=0)
-        test = simulator.simulate_views(population, test_views, condition, seed=seed + 2,
+        train = witness_simulator.simulate_views(population, train_views, condition, seed=seed + 1, witness_offset=0)
+        test = witness_simulator.simulate_views(population, test_views, condition, seed=seed + 2,
                                         witness_offset=TEST_WITNESS_OFFSET)
         views = train.training_views()
         test_encoded = test.training_views()
@@ -234,7 +248,7 @@ def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2
 
 
 def _evaluate(result: EvaluationResult, name: str, condition: str, gallery: Gallery, method: Method | None,
-              descriptions: list[EncodedDescription], test: simulator.SimulatedViews, groups: list[np.ndarray],
+              descriptions: list[EncodedDescription], test: witness_simulator.SimulatedViews, groups: list[np.ndarray],
               fusion: bool, limit: int, fit_seconds: float, oracle: OracleMethod | None) -> None:
     for fused in ((False, True) if fusion else (False,)):
         rankings = []
@@ -258,6 +272,56 @@ def _evaluate(result: EvaluationResult, name: str, condition: str, gallery: Gall
         result.results.append(MethodResult(name, condition, fused, len(rankings), top, fn, kept, fit_seconds, elapsed))
 
 
-def training_views_for(population: simulator.Population, per_person: int, condition: str, seed: int) -> TrainingViews:
+SPREAD_SEEDS: tuple[int, ...] = (2024, 3024, 4024)  # the evaluation seed and two more, none a calibration seed
+
+
+@dataclass
+class SeedSpread:
+    """The same evaluation on several seeds: mean, sample SD and range of each figure (percent)."""
+
+    seeds: list[int]
+    results: list[EvaluationResult]
+
+    def rows(self, fused: bool = False) -> list[dict[str, Any]]:
+        """Per (method, condition): {"method", "condition", "top1": (mean, sd, min, max), "top10": ..., "fn": ...}."""
+        groups: dict[tuple[str, str], list[MethodResult]] = {}
+        for result in self.results:
+            for r in result.results:
+                if r.fused == fused:
+                    groups.setdefault((r.method, r.condition), []).append(r)
+        out = []
+        for (method, condition), rs in groups.items():
+            row: dict[str, Any] = {"method": method, "condition": condition, "seeds": len(rs)}
+            for name, values in (("top1", [r.top[1] for r in rs]), ("top10", [r.top[10] for r in rs]),
+                                 ("fn", [r.false_negatives for r in rs])):
+                v = 100 * np.asarray(values)
+                row[name] = (float(v.mean()), float(v.std(ddof=1)) if len(v) > 1 else 0.0, float(v.min()),
+                             float(v.max()))
+            out.append(row)
+        return sorted(out, key=lambda row: (row["condition"] != "viewed", row["method"]))
+
+    def format_table(self, fused: bool = False) -> str:
+        first = self.results[0]
+        lines = [f"{first.simulator} simulator, {first.persons} persons, {first.train_views} + {first.test_views} "
+                 f"views, seeds {', '.join(map(str, self.seeds))}{' (test views fused)' if fused else ''}: "
+                 "mean +- SD [min, max], percent",
+                 f"{'method':<16}{'condition':<10}{'top-1':>26}{'top-10':>26}{'FN':>26}"]
+
+        def cell(t: tuple[float, float, float, float]) -> str:
+            return f"{t[0]:6.2f} +-{t[1]:5.2f} [{t[2]:6.2f},{t[3]:6.2f}]"
+
+        for row in self.rows(fused):
+            lines.append(f"{row['method']:<16}{row['condition']:<10}{cell(row['top1']):>26}{cell(row['top10']):>26}"
+                         f"{cell(row['fn']):>26}")
+        return "\n".join(lines)
+
+
+def run_evaluation_seeds(seeds: Sequence[int] = SPREAD_SEEDS, **options: Any) -> SeedSpread:
+    """``run_evaluation(seed=s, **options)`` for every seed, to tell a met target from noise."""
+    return SeedSpread(list(seeds), [run_evaluation(seed=seed, **options) for seed in seeds])
+
+
+def training_views_for(population: witness_simulator.Population, per_person: int, condition: str,
+                       seed: int) -> TrainingViews:
     """Convenience for tests and benchmarks: simulated training views in gallery encoding."""
-    return simulator.simulate_views(population, per_person, condition, seed=seed).training_views()
+    return witness_simulator.simulate_views(population, per_person, condition, seed=seed).training_views()

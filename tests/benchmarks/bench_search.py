@@ -16,7 +16,7 @@ Measured:
   fitted parameters), timed on the first B rows (default 20,000) and scaled per row to P; the fast
   method is also timed on those B rows. The two must agree: the script checks the top-30 of every
   baseline query (identical lists for ``query``; for ``witness_model`` the same top-1 and the scores
-  within 1e-3 in log-likelihood except for the fast path's 0.5 cm height grid, reported as a max).
+  within 1e-3 in log-likelihood except for the fast path's 0.1 cm height grid, reported as a max).
 
 Goals (brief): p95 <= 50 ms for query and witness_model at 1,000,000 persons; gallery + method state
 <= 500 MB. Run: python tests/benchmarks/bench_search.py [--persons 1000000] [--baseline-rows 20000]
@@ -271,7 +271,7 @@ def run(persons: int = 1_000_000, baseline_rows: int = 20_000, queries: int = 10
             f"{entry['baseline_scaled_ms'] / 1000:.1f} s scaled to {persons:,}; fast on the same rows "
             f"{entry['subset_ms']:.2f} ms: x{base_ms / entry['subset_ms']:.0f} faster on the subset, "
             f"x{entry['baseline_scaled_ms'] / entry['p50_ms']:.0f} at full size; agreement {agree}/{len(times)}"
-            + (f", max |log-lik difference| {worst:.2g} (0.5 cm height grid)" if name == "witness_model" else ""))
+            + (f", max |log-lik difference| {worst:.2g} (0.1 cm height grid)" if name == "witness_model" else ""))
     return figures
 
 

@@ -21,8 +21,8 @@ def make_record():
 
 
 class Simulation:
-    def __init__(self, persons: int, train: int, test: int, condition: str, seed: int):
-        self.population = simulator.simulate_population(persons, seed)
+    def __init__(self, persons: int, train: int, test: int, condition: str, seed: int, params: str | None = None):
+        self.population = simulator.simulate_population(persons, seed, params=params)
         self.gallery: Gallery = self.population.gallery()
         self.train = simulator.simulate_views(self.population, train, condition, seed=seed + 1, witness_offset=0)
         self.test = simulator.simulate_views(self.population, test, condition, seed=seed + 2, witness_offset=10**6)
@@ -39,4 +39,12 @@ class Simulation:
 
 @pytest.fixture(scope="session")
 def small_viewed() -> Simulation:
+    """The default (calibrated) simulator: witnesses about as noisy as the thesis's."""
     return Simulation(persons=120, train=5, test=1, condition="viewed", seed=314)
+
+
+@pytest.fixture(scope="session")
+def small_viewed_harsh() -> Simulation:
+    """The first-principles simulator: far noisier witnesses, whose age and height often miss the
+    query's +-5 year / +-5 cm window."""
+    return Simulation(persons=120, train=5, test=1, condition="viewed", seed=314, params="first_principles")

@@ -1,5 +1,6 @@
 import json
 
+import numpy as np
 import pytest
 
 from app.search.evaluation import THESIS_REFERENCE, TOP_K, run_evaluation
@@ -47,3 +48,43 @@ def test_deterministic_from_the_seed(result):
 def test_unknown_method_is_refused():
     with pytest.raises(ValueError):
         run_evaluation(persons=10, methods=["magic"])
+
+
+def test_simulator_preset_is_chosen_and_reported():
+    kwargs = dict(persons=40, train_views=2, test_views=1, seed=5, methods=["query"], fusion=False)
+    harsh = run_evaluation(simulator="first_principles", **kwargs)
+    default = run_evaluation(**kwargs)
+    assert harsh.simulator == "first_principles" and default.simulator == "calibrated"
+    assert "first_principles simulator" in harsh.format_table()
+    data = harsh.to_json()
+    assert data["simulator"]["preset"] == "first_principles"
+    assert data["simulator"]["knobs"]["viewed"] == {"categorical": 1.0, "interval": 1.0}
+    # the first-principles witnesses miss the query's +-5 year / +-5 cm window far more often
+    fn = {(r.condition, res.simulator): r.false_negatives for res in (harsh, default) for r in res.results}
+    for condition in ("viewed", "forensic"):
+        assert fn[(condition, "first_principles")] > fn[(condition, "calibrated")]
+    with pytest.raises(ValueError, match="calibrated"):
+        run_evaluation(simulator="gentle", **kwargs)
+
+
+def test_cli_and_run_evaluation_default_to_the_same_seed(capsys):
+    import inspect
+
+    from app.cli import main
+
+    main(["evaluate", "--persons", "12", "--train-views", "1", "--test-views", "1", "--methods", "query", "--json"])
+    printed = json.loads(capsys.readouterr().out)
+    assert printed["seed"] == inspect.signature(run_evaluation).parameters["seed"].default
+    assert printed["simulator"]["preset"] == inspect.signature(run_evaluation).parameters["simulator"].default
+
+
+def test_seed_spread_summarises_every_seed():
+    from app.search.evaluation import run_evaluation_seeds
+
+    spread = run_evaluation_seeds((5, 6), persons=30, train_views=2, test_views=1, methods=["query"], fusion=False)
+    rows = {(row["method"], row["condition"]): row for row in spread.rows()}
+    tops = [r.top[1] * 100 for res in spread.results for r in res.results if r.condition == "viewed"]
+    mean, sd, low, high = rows[("query", "viewed")]["top1"]
+    assert mean == pytest.approx(np.mean(tops)) and (low, high) == (min(tops), max(tops))
+    assert sd == pytest.approx(np.std(tops, ddof=1))
+    assert "seeds 5, 6" in spread.format_table()

@@ -23,18 +23,31 @@ def test_scores_are_a_posterior_over_the_gallery(fitted, small_viewed):
     assert ranking.candidates is None  # nobody is filtered out
 
 
-def test_beats_query_by_more_than_the_query_can_admit(fitted, small_viewed):
+def test_beats_query_by_more_than_the_query_can_admit(small_viewed_harsh):
     """The query's +-5 year / +-5 cm filter drops the true person whenever the witness misjudges age or
-    height by more than that, which the simulator's documented errors (SD ~6 years, ~6 cm) make common;
-    the witness model ranks everyone. Margin: the witness model's top-10 must exceed not only the
+    height by more than that, which the first-principles simulator's errors (SD ~6 years, ~6 cm) make
+    common; the witness model ranks everyone. Margin: the witness model's top-10 must exceed not only the
     query's top-10 but the share of test views whose true person even passes the query's filter."""
+    sim = small_viewed_harsh
+    model = WitnessModel()
+    model.fit(sim.gallery, sim.views)
     query = QueryMethod(use_confidence=False)
-    admitted = np.mean([query.rank(small_viewed.gallery, [d]).is_candidate(int(p))
-                        for d, p in zip(small_viewed.test_descriptions, small_viewed.test_person)])
-    wm_top10 = small_viewed.hit_rate(fitted, 10)
+    admitted = np.mean([query.rank(sim.gallery, [d]).is_candidate(int(p))
+                        for d, p in zip(sim.test_descriptions, sim.test_person)])
+    wm_top10 = sim.hit_rate(model, 10)
     assert wm_top10 > admitted
-    assert wm_top10 > small_viewed.hit_rate(query, 10)
-    assert small_viewed.hit_rate(fitted, 1) > small_viewed.hit_rate(query, 1)
+    assert wm_top10 > sim.hit_rate(query, 10)
+    assert sim.hit_rate(model, 1) > sim.hit_rate(query, 1)
+
+
+def test_beats_query_and_roughset_on_calibrated_witnesses(fitted, small_viewed):
+    from app.search.methods.roughset import RoughSetMethod
+
+    roughset = RoughSetMethod()
+    roughset.fit(small_viewed.gallery, small_viewed.views)
+    top1 = small_viewed.hit_rate(fitted, 1)
+    assert top1 > small_viewed.hit_rate(QueryMethod(use_confidence=False), 1)
+    assert top1 > small_viewed.hit_rate(roughset, 1)
 
 
 def test_explanation_names_agreeing_answers_and_llrs_add_up(fitted, small_viewed):

@@ -5,9 +5,9 @@ from app import simulator
 from app.search.gallery import ATTRIBUTE_KEYS, FACIAL_KEYS
 
 
-@pytest.fixture(scope="module")
-def population():
-    return simulator.simulate_population(20_000, seed=3)
+@pytest.fixture(scope="module", params=["calibrated", "first_principles"])
+def population(request):
+    return simulator.simulate_population(20_000, seed=3, params=request.param)
 
 
 def test_deterministic_from_the_seed():
@@ -35,8 +35,10 @@ def test_marginals_as_documented(population):
         observed = np.bincount(population.codes[:, j], minlength=len(expected) + 1)[1:] / len(population)
         assert np.abs(observed - expected / expected.sum()).max() < 0.015
     shifted = np.mean(population.perceived_codes != population.codes, axis=0)
-    assert shifted[FACIAL_KEYS.index("face_type")] == pytest.approx(0.25, abs=0.015)
-    assert shifted[FACIAL_KEYS.index("special_mark")] == pytest.approx(0.10, abs=0.01)
+    shift = population.params.perception.shift_probability  # 0.25 / 0.10 first principles
+    assert shifted[FACIAL_KEYS.index("face_type")] == pytest.approx(shift["face_type"], abs=0.015)
+    assert shifted[FACIAL_KEYS.index("special_mark")] == pytest.approx(shift["special_mark"], abs=0.01)
+    assert np.std(population.perceived_age_offset) == pytest.approx(population.params.perception.age_sd, rel=0.05)
 
 
 def test_records_are_vocabulary_form(population):
@@ -113,4 +115,5 @@ def test_perception_posterior_recovers_perceived_values_from_views():
         # better than taking the expert label for the perceived value
         assert np.mean(guess == small.perceived_codes[:, j]) >= np.mean(small.codes[:, j] == small.perceived_codes[:, j])
     mean, var = posterior.age_offset
-    assert np.corrcoef(mean, small.perceived_age_offset)[0, 1] > 0.2 and np.all(var < simulator.PERCEIVED_AGE_SD ** 2)
+    assert np.corrcoef(mean, small.perceived_age_offset)[0, 1] > 0.2
+    assert np.all(var < small.params.perception.age_sd ** 2)

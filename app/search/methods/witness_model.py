@@ -50,7 +50,7 @@ of p its posterior N(delta_p_hat, v_p) replaces N(0, tau^2). f_c,s rescales the 
 and unsure answers. Several witnesses share delta_p: integrated by 9-point Gauss-Hermite quadrature.
 
 Vectorised: per attribute the likelihood is computed once over the record codes (or a value grid of
-1 year / 0.5 cm), whatever the number of witnesses; the attributes are summed into 3 joint tables
+1 year / 0.1 cm), whatever the number of witnesses; the attributes are summed into 3 joint tables
 over groups of codes, gathered by a per-gallery joint index (3 gathers over the gallery per search),
 plus a correction for the persons that have training views.
 
@@ -95,11 +95,13 @@ _MIN_VARIANCE = 0.25  # (0.5 year or 0.5 cm)^2
 _EM_ITERATIONS = 200
 _EM_TOLERANCE = 1e-7  # relative change of the log-likelihood
 AGE_GRID = np.arange(vocab.AGE.minimum, vocab.AGE.maximum + 1, dtype=np.float64)  # 1 year
-HEIGHT_STEP = 0.5
+# 0.1 cm: the records' resolution; at 0.5 cm the grid moved log-likelihoods by up to 0.33 once the
+# calibrated witnesses' height error (SD ~2 cm) made the density steep (bench_search).
+HEIGHT_STEP = 0.1
 HEIGHT_GRID = np.arange(vocab.HEIGHT.minimum, vocab.HEIGHT.maximum + HEIGHT_STEP / 2, HEIGHT_STEP)
 _GH_NODES, _GH_WEIGHTS = np.polynomial.hermite.hermgauss(9)
 _N_COND = 3  # table index: 0 = condition not stated (pooled), 1 = viewed, 2 = forensic
-# Attributes gathered together (one joint lookup table each, 2,646 / 3,780 / 20,424 entries, small enough
+# Attributes gathered together (one joint lookup table each, 2,646 / 3,780 / 101,384 entries, small enough
 # to stay in cache): 3 gathers over the gallery per search instead of 10.
 _GROUPS: tuple[tuple[str, ...], ...] = (("gender", "face_type", "face_tone", "special_mark"),
                                         ("eye_shape", "eyebrow", "lip", "nose"), ("age", "height_cm"))

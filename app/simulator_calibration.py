@@ -1,0 +1,369 @@
+"""Calibration of the witness simulator against the thesis's own figures: ``python -m app.simulator_calibration``.
+
+Why: the first-principles preset (``SimulatorParams.first_principles()``) makes the thesis's own methods
+far worse than the thesis reports on its real witnesses (rough sets top-10 74 % viewed against 92.29 %,
+query false negatives 64 % against 2.33 %), so its witnesses are much noisier than the only real
+witness data we have figures for. The calibrated preset keeps every first-principles choice (marginals,
+error shapes, confidences, don't-know rates, rounding habits) and fits two interpretable knobs per
+condition (``simulator.CalibrationKnobs``): ``categorical``, a scale of every categorical error
+probability, and ``interval``, a scale of every age/height error magnitude.
+
+Targets (percent), thesis section 3.3.3.3 "Result and Discussion" and 3.3.3.4 "Results and discussions";
+where the results text and the conclusion (3.5) disagree, the results text is used: it gives the
+counts behind its figures (443 of 480 test views), its viewed and forensic figures agree with each
+other (92.29 - 2.92 = 89.37), and the top-1 figures exist only there; the conclusion's 92.67 / 73.83
+and FN 2.3 / 3.8 come without any count.
+
+=========  =================  ==================  =================
+condition  roughset top-1     roughset top-10     query FN (+-5 y, +-5 cm)
+=========  =================  ==================  =================
+viewed     60.32 (480 views)  92.29 (480 views)   2.33 (1200 views)
+forensic   47.28 (480 views)  89.36 (480 views)   8.42 (1200 views)
+=========  =================  ==================  =================
+
+The methods are the committed ones at their defaults (``RoughSetMethod()``, the engine's defaults;
+the query's filter exactly as ``QueryMethod``), on the evaluation's protocol (``run_evaluation``:
+300 persons, 5 training + 2 test views per person, test views from other witnesses), on calibration
+seeds none of which is an evaluation seed: rough sets on the 6 ``CALIBRATION_SEEDS`` (3,600 test
+views), the query FN on the 24 ``FN_SEEDS`` (its seed-to-seed spread is larger than a binomial count
+says: every simulated witness's age and height bias is shared by its 15 views; on 3 seeds the fit was
+0.7 points off on others). No other method is run (``witness_model`` never is).
+
+Search, per condition (viewed first: its knobs also set the population's perception, which the
+forensic case then shares):
+1. For a given ``categorical`` c, ``interval`` i(c) is found by bisection so that the query's
+   false-negative rate (over every simulated view, training and test: the filter does not learn)
+   equals the thesis's: FN depends on i (and, through gender errors, a little on c), and it is the
+   most precise of the three figures.
+2. c is chosen on a coarse grid, then a fine one around the best, to minimise
+   chi2 = sum over the three figures of ((simulated - thesis) / se)^2, se^2 = p (1 - p) / n_thesis +
+   p (1 - p) / n_simulated: the thesis's own sampling error (its figures come from 480 or 1200 views)
+   plus ours. With one knob for two rough-set figures the fit cannot match both when the
+   simulator's rank distribution has another shape than the thesis's; chi2 then says by how much.
+3. The knobs are rounded to 3 decimals and the figures re-measured there; the report shows every
+   step of the search, the figures reached, the residuals and, as an out-of-sample check that was not
+   fitted, the query's top-10 against the thesis's 55.2 / 42.0 (conclusion 3.5, 240 persons).
+
+The frozen result is ``simulator.CALIBRATED_KNOBS``; the simulator's module docstring records the run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from app import simulator
+from app.simulator import CalibrationKnobs, SimulatorParams, scaled_params
+
+# Calibration seeds; the evaluation uses 2024 (and 3024, 4024 for its spread). The rough-set figures
+# use the first six; the query FN, cheap, all 24: it varies from seed to seed more than a binomial
+# count says (each simulated witness's age and height bias is shared by its 15 views).
+FN_SEEDS: tuple[int, ...] = tuple(7001 + 10 * k for k in range(24))
+CALIBRATION_SEEDS: tuple[int, ...] = FN_SEEDS[:6]
+PERSONS, TRAIN_VIEWS, TEST_VIEWS = 300, 5, 2
+COARSE_GRID: tuple[float, ...] = (0.2, 0.4, 0.6, 0.8, 1.0)
+FINE_STEP = 0.02
+INTERVAL_RANGE = (0.01, 1.5)
+_BISECTION_STEPS = 16
+_HEIGHT_EPS = 1e-3  # as QueryMethod: "+-5 cm" inclusive on float32 heights
+
+
+@dataclass(frozen=True)
+class ThesisFigure:
+    value: float  # percent
+    views: int  # how many views the thesis counted it on
+    source: str
+
+
+THESIS_TARGETS: dict[str, dict[str, ThesisFigure]] = {
+    "viewed": {
+        "roughset_top1": ThesisFigure(60.32, 480, "3.3.3.4 results text (conclusion: none)"),
+        "roughset_top10": ThesisFigure(92.29, 480, "3.3.3.4 results text, 443 of 480 (conclusion: 92.67)"),
+        "query_fn": ThesisFigure(2.33, 1200, "3.3.3.3 results text (conclusion: 2.3)"),
+    },
+    "forensic": {
+        "roughset_top1": ThesisFigure(47.28, 480, "3.3.3.4 results text (conclusion: none)"),
+        "roughset_top10": ThesisFigure(89.36, 480, "3.3.3.4 results text, 92.29 - 2.92 (conclusion: 73.83)"),
+        "query_fn": ThesisFigure(8.42, 1200, "3.3.3.3 results text (conclusion: 3.8)"),
+    },
+}
+QUERY_TOP10_CHECK = {"viewed": 55.2, "forensic": 42.0}  # conclusion 3.5; not fitted, reported only
+FIGURE_NAMES = ("roughset_top1", "roughset_top10", "query_fn")
+
+
+@dataclass
+class Figures:
+    """What the thesis's methods give on simulated witnesses (percent)."""
+
+    roughset_top1: float
+    roughset_top10: float
+    query_fn: float
+    test_views: int  # rough-set test views counted
+    fn_views: int  # views the FN was counted on
+    query_top10: float | None = None
+
+    def value(self, name: str) -> float:
+        return float(getattr(self, name))
+
+    def views(self, name: str) -> int:
+        return self.fn_views if name == "query_fn" else self.test_views
+
+
+def query_filter_drops(population: simulator.Population, views: simulator.SimulatedViews) -> np.ndarray:
+    """Per view: the query's filter (gender equal, age +-5 years, height +-5 cm, an unknown answer not
+    applied) excludes the described person, i.e. a false negative of ``QueryMethod``."""
+    p = views.person
+    drop = (views.gender >= 0) & (population.gender[p] >= 0) & (views.gender != population.gender[p])
+    age = population.age[p].astype(np.int64)
+    drop |= (views.age >= 0) & (age >= 0) & (np.abs(views.age.astype(np.int64) - age) > 5)
+    h = population.height[p]
+    low = np.float32(5.0 + _HEIGHT_EPS)
+    with np.errstate(invalid="ignore"):  # NaN heights compare False: not applied / cannot be ruled out
+        drop |= (views.height < h - low) | (views.height > h + low)
+    return drop
+
+
+def _roughset_positions(population: simulator.Population, train: simulator.SimulatedViews,
+                        test: simulator.SimulatedViews) -> np.ndarray:
+    """1-based rank of the true person for each test view, as ``RoughSetMethod.rank`` orders one witness
+    (mean vote share over the libraries, then the engine's own order), batched through ``rank_many``."""
+    from app.search.methods.roughset import RoughSetMethod, _shares, encode_description
+
+    gallery = population.gallery()
+    method = RoughSetMethod()
+    method.fit(gallery, train.training_views())
+    classifier = method._classifier
+    classes = np.asarray(classifier.classes_)
+    encoded = test.training_views()
+    X = np.stack([encode_description(encoded.description(i)) for i in range(len(test))])
+    out = np.empty(len(test), dtype=np.int64)
+    for i, pred in enumerate(classifier.rank_many(X)):
+        order = np.searchsorted(classes, pred.classes)
+        share = np.zeros(len(classes))
+        position = np.zeros(len(classes))
+        if pred.votes.size:
+            share = _shares(pred.votes).mean(axis=0)
+        position[order] = np.arange(len(classes))
+        ranked = np.lexsort((np.arange(len(classes)), position, -share))
+        hit = np.flatnonzero(classes[ranked] == test.person[i])
+        out[i] = int(hit[0]) + 1 if len(hit) else len(gallery) + 1
+    return out
+
+
+def _query_top10(population: simulator.Population, test: simulator.SimulatedViews) -> float:
+    from app.search.methods.query import QueryMethod
+
+    gallery = population.gallery()
+    method = QueryMethod(use_confidence=False)
+    encoded = test.training_views()
+    hits = [method.rank(gallery, [encoded.description(i)], limit=10).rank_of(int(test.person[i])) is not None
+            for i in range(len(test))]
+    return 100.0 * float(np.mean(hits))
+
+
+def _simulate(params: SimulatorParams, condition: str, seed: int, persons: int, train_views: int,
+              test_views: int):
+    from app.search.evaluation import TEST_WITNESS_OFFSET
+
+    population = simulator.simulate_population(persons, seed, params=params)
+    train = simulator.simulate_views(population, train_views, condition, seed=seed + 1, witness_offset=0)
+    test = simulator.simulate_views(population, test_views, condition, seed=seed + 2,
+                                    witness_offset=TEST_WITNESS_OFFSET)
+    return population, train, test
+
+
+def query_fn(params: SimulatorParams, condition: str, *, persons: int = PERSONS,
+             seeds: Sequence[int] = FN_SEEDS, train_views: int = TRAIN_VIEWS,
+             test_views: int = TEST_VIEWS) -> tuple[float, int]:
+    """(percent of views the query's filter loses, views counted), over training and test views."""
+    dropped = counted = 0
+    for seed in seeds:
+        population, train, test = _simulate(params, condition, seed, persons, train_views, test_views)
+        for views in (train, test):
+            dropped += int(query_filter_drops(population, views).sum())
+            counted += len(views)
+    return 100.0 * dropped / max(counted, 1), counted
+
+
+def measure(params: SimulatorParams, condition: str, *, persons: int = PERSONS,
+            seeds: Sequence[int] = CALIBRATION_SEEDS, fn_seeds: Sequence[int] = FN_SEEDS,
+            train_views: int = TRAIN_VIEWS, test_views: int = TEST_VIEWS, with_query_top10: bool = False) -> Figures:
+    """The thesis's figures for ``condition`` on simulated witnesses of ``params``: rough sets (and the
+    query's top-10) pooled over ``seeds``, the query FN over ``fn_seeds``."""
+    top1 = top10 = tests = 0
+    query_hits = []
+    for seed in seeds:
+        population, train, test = _simulate(params, condition, seed, persons, train_views, test_views)
+        positions = _roughset_positions(population, train, test)
+        top1 += int(np.sum(positions <= 1))
+        top10 += int(np.sum(positions <= 10))
+        tests += len(test)
+        if with_query_top10:
+            query_hits.append(_query_top10(population, test) * len(test))
+    fn, counted = query_fn(params, condition, persons=persons, seeds=fn_seeds, train_views=train_views,
+                           test_views=test_views)
+    return Figures(100.0 * top1 / tests, 100.0 * top10 / tests, fn, tests, counted,
+                   sum(query_hits) / tests if with_query_top10 else None)
+
+
+def chi_square(figures: Figures, condition: str, names: Sequence[str] = FIGURE_NAMES) -> float:
+    """sum ((simulated - thesis) / se)^2 with the thesis's and the simulation's binomial errors."""
+    total = 0.0
+    for name in names:
+        target = THESIS_TARGETS[condition][name]
+        p = target.value / 100.0
+        se = 100.0 * math.sqrt(p * (1 - p) / target.views + p * (1 - p) / max(figures.views(name), 1))
+        total += ((figures.value(name) - target.value) / se) ** 2
+    return total
+
+
+@dataclass
+class CalibrationStep:
+    condition: str
+    knobs: CalibrationKnobs
+    figures: Figures
+    chi2: float
+    stage: str  # "coarse" | "fine" | "final"
+
+
+@dataclass
+class CalibrationResult:
+    knobs: dict[str, CalibrationKnobs]
+    figures: dict[str, Figures]  # at the rounded knobs
+    first_principles: dict[str, Figures]  # the same measurement on the first-principles preset
+    chi2: dict[str, float]
+    steps: list[CalibrationStep] = field(default_factory=list)
+    settings: dict[str, object] = field(default_factory=dict)
+
+    def params(self, name: str = "calibrated") -> SimulatorParams:
+        return scaled_params(self.knobs, name)
+
+    def format_report(self) -> str:
+        s = self.settings
+        lines = [f"Calibration of the witness simulator: {s['persons']} persons, {s['train_views']} training + "
+                 f"{s['test_views']} test views per person; rough sets on seeds {', '.join(map(str, s['seeds']))} "
+                 f"({self.figures['viewed'].test_views} test views), query FN on {len(s['fn_seeds'])} seeds "
+                 f"({self.figures['viewed'].fn_views} views); {s['seconds']:.0f} s",
+                 "Search (interval by bisection on the query FN for each categorical value; chi2 over the "
+                 "three figures):",
+                 f"  {'condition':<9} {'stage':<6} {'categ.':>7} {'interval':>8} {'rs top-1':>9} {'rs top-10':>9} "
+                 f"{'query FN':>9} {'chi2':>8}"]
+        for step in self.steps:
+            f = step.figures
+            lines.append(f"  {step.condition:<9} {step.stage:<6} {step.knobs.categorical:>7.3f} "
+                         f"{step.knobs.interval:>8.3f} {f.roughset_top1:>9.2f} {f.roughset_top10:>9.2f} "
+                         f"{f.query_fn:>9.2f} {step.chi2:>8.2f}")
+        lines.append("Result (percent; thesis figures from the results texts of 3.3.3.3 / 3.3.3.4):")
+        lines.append(f"  {'condition':<9} {'preset':<17} {'categ.':>7} {'interval':>8} {'rs top-1':>9} "
+                     f"{'rs top-10':>9} {'query FN':>9} {'q top-10':>9} {'chi2':>8}")
+        for condition in self.knobs:
+            t = THESIS_TARGETS[condition]
+            lines.append(f"  {condition:<9} {'thesis':<17} {'':>7} {'':>8} {t['roughset_top1'].value:>9.2f} "
+                         f"{t['roughset_top10'].value:>9.2f} {t['query_fn'].value:>9.2f} "
+                         f"{QUERY_TOP10_CHECK[condition]:>9.2f} {'':>8}")
+            for label, figures, knobs in (("calibrated", self.figures[condition], self.knobs[condition]),
+                                          ("first_principles", self.first_principles[condition],
+                                           CalibrationKnobs())):
+                qt = f"{figures.query_top10:>9.2f}" if figures.query_top10 is not None else f"{'-':>9}"
+                lines.append(f"  {condition:<9} {label:<17} {knobs.categorical:>7.3f} {knobs.interval:>8.3f} "
+                             f"{figures.roughset_top1:>9.2f} {figures.roughset_top10:>9.2f} "
+                             f"{figures.query_fn:>9.2f} {qt} {chi_square(figures, condition):>8.2f}")
+        lines.append("Frozen as simulator.CALIBRATED_KNOBS = {")
+        for condition, k in self.knobs.items():
+            lines.append(f'    "{condition}": CalibrationKnobs(categorical={k.categorical}, interval={k.interval}),')
+        lines.append("}")
+        return "\n".join(lines)
+
+
+def _fit_interval(make: Callable[[float], SimulatorParams], condition: str, target: float, kw: dict) -> float:
+    """The interval knob at which the query FN equals ``target`` (bisection; FN grows with the knob)."""
+    kw = dict(kw, seeds=kw["fn_seeds"])
+    del kw["fn_seeds"]
+    lo, hi = INTERVAL_RANGE
+    if query_fn(make(lo), condition, **kw)[0] >= target:
+        return lo
+    if query_fn(make(hi), condition, **kw)[0] <= target:
+        return hi
+    for _ in range(_BISECTION_STEPS):
+        mid = 0.5 * (lo + hi)
+        if query_fn(make(mid), condition, **kw)[0] < target:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def calibrate(*, persons: int = PERSONS, seeds: Sequence[int] = CALIBRATION_SEEDS,
+              fn_seeds: Sequence[int] = FN_SEEDS, train_views: int = TRAIN_VIEWS, test_views: int = TEST_VIEWS,
+              coarse: Sequence[float] = COARSE_GRID, fine_step: float | None = FINE_STEP,
+              log: Callable[[str], None] | None = None) -> CalibrationResult:
+    """Fit ``CalibrationKnobs`` per condition to the thesis's figures (module docstring); deterministic."""
+    start = time.perf_counter()
+    kw = dict(persons=persons, seeds=tuple(seeds), fn_seeds=tuple(fn_seeds), train_views=train_views,
+              test_views=test_views)
+    knobs: dict[str, CalibrationKnobs] = {}
+    steps: list[CalibrationStep] = []
+    for condition in ("viewed", "forensic"):
+        target_fn = THESIS_TARGETS[condition]["query_fn"].value
+        fixed = dict(knobs)
+
+        def params_for(c: float, i: float) -> SimulatorParams:
+            return scaled_params(fixed | {condition: CalibrationKnobs(c, i)}, "search")
+
+        tried: dict[float, CalibrationStep] = {}
+
+        def evaluate(c: float, stage: str) -> CalibrationStep:
+            c = round(c, 6)
+            if c not in tried:
+                i = _fit_interval(lambda x: params_for(c, x), condition, target_fn, kw)
+                figures = measure(params_for(c, i), condition, **kw)
+                tried[c] = CalibrationStep(condition, CalibrationKnobs(c, i), figures, chi_square(figures, condition),
+                                           stage)
+                steps.append(tried[c])
+                if log:
+                    f = tried[c].figures
+                    log(f"{condition:<9} {stage:<6} categorical {c:.3f} interval {i:.3f}: roughset top-1 "
+                        f"{f.roughset_top1:.2f} top-10 {f.roughset_top10:.2f}, query FN {f.query_fn:.2f}, "
+                        f"chi2 {tried[c].chi2:.2f}")
+            return tried[c]
+
+        best = min((evaluate(c, "coarse") for c in coarse), key=lambda step: step.chi2)
+        if fine_step:
+            centre = best.knobs.categorical
+            for j in range(-4, 5):
+                c = centre + j * fine_step
+                if c > 0:
+                    evaluate(c, "fine")
+            best = min(tried.values(), key=lambda step: step.chi2)
+        knobs[condition] = CalibrationKnobs(round(best.knobs.categorical, 3), round(best.knobs.interval, 3))
+    figures, first, chi2 = {}, {}, {}
+    final = scaled_params(knobs, "calibrated")
+    for condition in knobs:
+        figures[condition] = measure(final, condition, with_query_top10=True, **kw)
+        chi2[condition] = chi_square(figures[condition], condition)
+        steps.append(CalibrationStep(condition, knobs[condition], figures[condition], chi2[condition], "final"))
+        first[condition] = measure(simulator.FIRST_PRINCIPLES, condition, with_query_top10=True, **kw)
+    settings = dict(kw, seeds=list(seeds), fn_seeds=list(fn_seeds), seconds=time.perf_counter() - start)
+    return CalibrationResult(knobs, figures, first, chi2, steps, settings)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m app.simulator_calibration", description=__doc__.split("\n")[0])
+    parser.add_argument("--persons", type=int, default=PERSONS)
+    parser.add_argument("--seeds", type=int, nargs="+", default=list(CALIBRATION_SEEDS))
+    parser.add_argument("--fn-seeds", type=int, nargs="+", default=list(FN_SEEDS))
+    parser.add_argument("--train-views", type=int, default=TRAIN_VIEWS)
+    parser.add_argument("--test-views", type=int, default=TEST_VIEWS)
+    args = parser.parse_args(argv)
+    result = calibrate(persons=args.persons, seeds=args.seeds, fn_seeds=args.fn_seeds, train_views=args.train_views,
+                       test_views=args.test_views, log=lambda line: print(line, flush=True))
+    print(result.format_report())
+
+
+if __name__ == "__main__":
+    main()
