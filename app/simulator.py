@@ -27,7 +27,7 @@ come without counts). Fit: interval by bisection on the query FN, categorical by
 over the three figures (the thesis's binomial errors on 480 / 1200 views plus ours), on 300 persons x
 (5 training + 2 test) views; rough sets on calibration seeds 7001, 7011, ..., 7051 (3,600 test
 views), the FN on 24 seeds 7001-7231 (50,400 views); none is an evaluation seed and no other method
-was run. Produced by ``python -m app.simulator_calibration`` (4 min on this machine, 2 CPU min):
+was run. Produced by ``python -m app.simulator_calibration`` (2-4 min wall here, 2 CPU min):
 
 =========  ===========  ========  ===============  ================  ===============  =====
 condition  categorical  interval  roughset top-1   roughset top-10   query FN         chi2
@@ -44,8 +44,13 @@ own standard errors). The fit was not forced further. Consequences worth knowing
 forensic facial answers are about as accurate as the viewed ones (face type 0.71 vs 0.71: the
 thesis's forensic figures are only a little below its viewed ones); forensic stays worse through
 don't-knows, gender, age and height; and the query method, not fitted, reaches top-10 96 / 88 %
-against the thesis's 55.2 / 42.0 on its 240-person gallery of another composition (see
-``app.simulator_calibration``).
+against the thesis's 55.2 / 42.0 on its 240-person gallery of another composition, so on this
+preset the query ranks better than rough sets. No figure used here pins the perception shift (label
+vs what witnesses see; rough sets learn from views and do not notice it, the query matches labels):
+with every other knob as calibrated, a facial shift probability of 0.21 (this preset) / 0.50 / 0.65 /
+0.80 / 1.0 gives the query's top-10 96 / 90 / 84 / 77 / 62 % viewed (roughset 90 % throughout), so
+the thesis's 55.2 would need faces that never read as labelled: its query figure reflects its
+gallery (the thesis itself explains it by crowded age windows), not witness noise; it was not fitted.
 
 First-principles parameters (the ``first_principles`` preset).
 
