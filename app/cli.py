@@ -89,7 +89,7 @@ def cmd_evaluate(args: argparse.Namespace) -> None:
     from app.search.evaluation import run_evaluation
 
     result = run_evaluation(persons=args.persons, train_views=args.train_views, test_views=args.test_views,
-                            seed=args.seed, methods=args.methods or None)
+                            seed=args.seed, methods=args.methods or None, simulator=args.simulator)
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
     else:
@@ -155,6 +155,8 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--test-views", type=int, default=2)
     p.add_argument("--seed", type=int, default=2024)
     p.add_argument("--methods", nargs="*")
+    p.add_argument("--simulator", default="calibrated", choices=["calibrated", "first_principles"],
+                   help="witness simulator preset (see app/simulator.py)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_evaluate)
 

@@ -117,7 +117,9 @@ def session_scope() -> Iterator[Session]:
         session.close()
 
 
-SessionDep = Annotated[Session, Depends(get_session)]
+# scope="function": the commit runs before the response is sent (FastAPI's default would run it after,
+# so a client could act on a write not yet committed, and a failed commit could not become an error).
+SessionDep = Annotated[Session, Depends(get_session, scope="function")]
 # Reads that must not hold SQLite's write lock (authentication, search): the request's writes still go
 # through SessionDep, in one short IMMEDIATE transaction at the end.
-ReadSessionDep = Annotated[Session, Depends(get_read_session)]
+ReadSessionDep = Annotated[Session, Depends(get_read_session, scope="function")]

@@ -17,6 +17,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app import vocabulary
 from app.auth.deps import Officer
+from app.common.vocabulary_schema import VocabularyOut
 from app.config import get_settings
 from app.db import get_engine
 from app.errors import AppError
@@ -148,7 +149,7 @@ def create_app() -> FastAPI:
             return JSONResponse({"status": "unavailable", "database": "down"}, status_code=503)
         return JSONResponse({"status": "ok", "database": "ok"})
 
-    @app.get("/api/vocabulary", tags=["service"], operation_id="get_vocabulary")
+    @app.get("/api/vocabulary", tags=["service"], operation_id="get_vocabulary", response_model=VocabularyOut)
     def get_vocabulary(_: Officer) -> dict:
         """Every attribute, code, label and band (thesis Tables 3.3.1-3.3.10): the console never hard-codes them."""
         return vocabulary.as_dict()
@@ -170,7 +171,29 @@ def create_app() -> FastAPI:
         app.include_router(router)
 
     _mount_console(app, settings.frontend_dist)
+    _document_extra_models(app)
     return app
+
+
+def _document_extra_models(app: FastAPI) -> None:
+    """Models used only in hand-written request bodies (POST /api/sketches takes JSON or multipart)."""
+    from fastapi.openapi.utils import get_openapi
+
+    from app.sketches.schemas import SketchIn
+
+    def openapi() -> dict:
+        if app.openapi_schema is None:
+            schema = get_openapi(title=app.title, version=app.version, description=app.description,
+                                 routes=app.routes)
+            model = SketchIn.model_json_schema(ref_template="#/components/schemas/{model}")
+            components = schema.setdefault("components", {}).setdefault("schemas", {})
+            for name, sub in model.pop("$defs", {}).items():
+                components.setdefault(name, sub)
+            components["SketchIn"] = model
+            app.openapi_schema = schema
+        return app.openapi_schema
+
+    app.openapi = openapi  # type: ignore[method-assign]
 
 
 def _mount_console(app: FastAPI, dist: Path) -> None:

@@ -34,7 +34,7 @@ def app(connection):
         finally:
             session.close()
 
-    def read_session_in_test_transaction(session: Session = Depends(get_session)) -> Session:  # noqa: B008
+    def read_session_in_test_transaction(session: Session = Depends(get_session, scope="function")) -> Session:  # noqa: B008
         return session  # the same session: two on one connection would interleave their savepoints
 
     application.dependency_overrides[get_session] = session_in_test_transaction

@@ -6,6 +6,7 @@ from typing import Any
 from fastapi import APIRouter, Query
 from pydantic import BaseModel, ConfigDict
 
+from app.common.types import MAX_ID
 from app.audit.service import query_events, verify_chain
 from app.auth.deps import Admin
 from app.db import SessionDep
@@ -55,7 +56,7 @@ def list_events(
     outcome: str | None = None,
     since: datetime | None = None,
     until: datetime | None = None,
-    offset: int = Query(0, ge=0),
+    offset: int = Query(0, ge=0, le=MAX_ID),
     limit: int = Query(100, ge=1, le=1000),
 ) -> AuditPage:
     """The append-only audit trail, newest first, filterable (admins only)."""

@@ -6,6 +6,7 @@ from fastapi import APIRouter, Depends, Request, Response
 from fastapi.security import OAuth2PasswordRequestForm
 from sqlalchemy import select
 
+from app.common.types import PathId
 from app.auth import service
 from app.auth.deps import Admin, CurrentPrincipal, client_ip
 from app.auth.models import User
@@ -70,7 +71,7 @@ def create_user(session: SessionDep, principal: Admin, body: UserCreate) -> User
 
 
 @router.get("/users/{user_id}", response_model=UserOut, operation_id="get_user", responses=responses(404))
-def get_user(user_id: int, session: SessionDep, _: Admin) -> User:
+def get_user(user_id: PathId, session: SessionDep, _: Admin) -> User:
     user = session.get(User, user_id)
     if user is None:
         raise NotFound(f"no account with id {user_id}")
@@ -79,7 +80,7 @@ def get_user(user_id: int, session: SessionDep, _: Admin) -> User:
 
 @router.patch("/users/{user_id}", response_model=UserOut, operation_id="update_user",
               responses=responses(404))
-def update_user(user_id: int, session: SessionDep, principal: Admin, body: UserUpdate) -> User:
+def update_user(user_id: PathId, session: SessionDep, principal: Admin, body: UserUpdate) -> User:
     """Change role, disable (revokes every session at once) or reset the password."""
     return service.update_user(session, user_id, principal.actor, role=body.role, is_active=body.is_active,
                                password=body.password, full_name=body.full_name)

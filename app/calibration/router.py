@@ -1,7 +1,8 @@
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
+import numpy as np
 from fastapi import APIRouter
 from pydantic import BaseModel, Field
 
@@ -11,7 +12,10 @@ from app.errors import InvalidInput, responses
 
 router = APIRouter(prefix="/api/calibration", tags=["calibration"])
 
-Vector3 = tuple[float, float, float]
+Coordinate = Annotated[float, Field(ge=-1000.0, le=1000.0, allow_inf_nan=False)]
+Vector3 = tuple[Coordinate, Coordinate, Coordinate]
+Figures3 = tuple[float, float, float]
+MAX_PAIRS = 200  # the thesis collected 60; leave-one-out refits the method once per pair
 
 
 class CalibrationPair(BaseModel):
@@ -21,33 +25,33 @@ class CalibrationPair(BaseModel):
 
 class CalibrationIn(BaseModel):
     method: Literal[tuple(METHODS)]  # type: ignore[valid-type]
-    pairs: list[CalibrationPair] = Field(min_length=1, max_length=10_000)
+    pairs: list[CalibrationPair] = Field(min_length=1, max_length=MAX_PAIRS)
 
 
 class ResidualsOut(BaseModel):
-    mean_abs: Vector3
-    rmse: Vector3
-    max_abs: Vector3 | None = None
+    mean_abs: Figures3
+    rmse: Figures3
+    max_abs: Figures3 | None = None
 
 
 class CalibrationOut(BaseModel):
     method: str
     matrix: list[list[float]] = Field(description="4x4 homogeneous board -> torso transform")
     residuals: ResidualsOut
-    loo_mean_abs: Vector3 | None = Field(description="leave-one-out mean absolute error per axis (metres); "
+    loo_mean_abs: Figures3 | None = Field(description="leave-one-out mean absolute error per axis (metres); "
                                                      "null when too few pairs to refit without one")
     info: dict[str, Any] = {}
 
 
-class MethodOut(BaseModel):
+class CalibrationMethodOut(BaseModel):
     name: str
     description: str
 
 
-@router.get("/methods", response_model=list[MethodOut], operation_id="list_calibration_methods",
+@router.get("/methods", response_model=list[CalibrationMethodOut], operation_id="list_calibration_methods",
             responses=responses())
-def list_methods(_: Officer) -> list[MethodOut]:
-    return [MethodOut(name=name, description=text) for name, text in METHODS.items()]
+def list_methods(_: Officer) -> list[CalibrationMethodOut]:
+    return [CalibrationMethodOut(name=name, description=text) for name, text in METHODS.items()]
 
 
 @router.post("", response_model=CalibrationOut, operation_id="calibrate", responses=responses())
@@ -58,6 +62,10 @@ def run_calibration(body: CalibrationIn, _: Officer) -> CalibrationOut:
     except ValueError as error:
         raise InvalidInput(f"pairs: {error}", {"field": "pairs"}) from None
     out = result.to_dict()
+    figures = [out["matrix"], out["residuals"]["mean_abs"], out["residuals"]["rmse"], out.get("loo_mean_abs") or []]
+    if not np.all(np.isfinite(np.concatenate([np.ravel(np.asarray(f, dtype=float)) for f in figures]))):
+        raise InvalidInput("pairs: these pairs are degenerate for this method (the fit is not finite); give "
+                           "distinct, well-spread points", {"field": "pairs"})
     info = {k: v for k, v in (result.info or {}).items() if isinstance(v, (str, int, float, bool, list))
             and k != "history"}
     return CalibrationOut(method=out["method"], matrix=out["matrix"], residuals=ResidualsOut(**out["residuals"]),

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from fastapi import APIRouter
@@ -15,8 +15,11 @@ from app.kinematics import JOINT_NAMES, LOWER, UPPER, fk, solve_ik, solve_ik_clo
 router = APIRouter(prefix="/api/kinematics", tags=["kinematics"])
 
 MAX_POINTS = 20_000
-Vector3 = tuple[float, float, float]
-Angles5 = tuple[float, float, float, float, float]
+# The arm reaches ~0.25 m; targets within 10 m keep every error finite (an unreachable point is reported).
+Coordinate = Annotated[float, Field(ge=-10.0, le=10.0, allow_inf_nan=False)]
+Angle = Annotated[float, Field(ge=-10.0, le=10.0, allow_inf_nan=False)]
+Vector3 = tuple[Coordinate, Coordinate, Coordinate]
+Angles5 = tuple[Angle, Angle, Angle, Angle, Angle]
 
 
 class IKIn(BaseModel):

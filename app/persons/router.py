@@ -5,6 +5,7 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, File, Query, Request, Response, UploadFile
 from fastapi.responses import StreamingResponse
 
+from app.common.types import MAX_ID, PathId
 from app.audit.service import record
 from app.auth.deps import Analyst, Officer
 from app.common.bodies import CSV_BODY, read_csv, read_limited
@@ -58,7 +59,7 @@ def list_persons(
     include_deleted: bool = False,
     sort: Literal["external_id", "-external_id", "created_at", "-created_at", "updated_at", "-updated_at",
                   "age", "-age", "id", "-id"] = "external_id",
-    offset: Annotated[int, Query(ge=0)] = 0,
+    offset: Annotated[int, Query(ge=0, le=MAX_ID)] = 0,
     limit: Annotated[int, Query(ge=1, le=500)] = 50,
 ) -> PersonPage:
     """Records of the symbolic criminal database, filtered and paginated (every listing is audited)."""
@@ -94,7 +95,7 @@ async def import_persons(request: Request, session: SessionDep, principal: Analy
 
 
 @router.get("/{person_id}", response_model=PersonOut, operation_id="get_person", responses=responses(404))
-def get_person(person_id: int, session: SessionDep, principal: Officer) -> PersonOut:
+def get_person(person_id: PathId, session: SessionDep, principal: Officer) -> PersonOut:
     person = service.get_active(session, person_id, include_deleted=principal.role != "officer")
     record(session, principal.actor, "person.view", object_type="person", object_id=person.id)
     return _out(session, person)
@@ -102,13 +103,13 @@ def get_person(person_id: int, session: SessionDep, principal: Officer) -> Perso
 
 @router.patch("/{person_id}", response_model=PersonOut, operation_id="update_person",
               responses=responses(404))
-def update_person(person_id: int, session: SessionDep, principal: Analyst, body: PersonUpdate) -> PersonOut:
+def update_person(person_id: PathId, session: SessionDep, principal: Analyst, body: PersonUpdate) -> PersonOut:
     person = service.update(session, person_id, body, principal.actor)
     return _out(session, person)
 
 
 @router.delete("/{person_id}", status_code=204, operation_id="delete_person", responses=responses(404))
-def delete_person(person_id: int, session: SessionDep, principal: Analyst,
+def delete_person(person_id: PathId, session: SessionDep, principal: Analyst,
                   reason: Annotated[str, Query(max_length=2000)] = "") -> Response:
     """Soft delete: the record leaves searches but stays, with its history, as evidence."""
     service.delete(session, person_id, principal.actor, reason)
@@ -117,14 +118,14 @@ def delete_person(person_id: int, session: SessionDep, principal: Analyst,
 
 @router.post("/{person_id}/restore", response_model=PersonOut, operation_id="restore_person",
              responses=responses(404))
-def restore_person(person_id: int, session: SessionDep, principal: Analyst,
+def restore_person(person_id: PathId, session: SessionDep, principal: Analyst,
                    reason: Annotated[str, Query(max_length=2000)] = "") -> PersonOut:
     return _out(session, service.restore(session, person_id, principal.actor, reason))
 
 
 @router.get("/{person_id}/history", response_model=list[PersonVersionOut], operation_id="person_history",
             responses=responses(404))
-def person_history(person_id: int, session: SessionDep, principal: Analyst) -> list[PersonVersionOut]:
+def person_history(person_id: PathId, session: SessionDep, principal: Analyst) -> list[PersonVersionOut]:
     service.get_active(session, person_id, include_deleted=True)
     record(session, principal.actor, "person.history", object_type="person", object_id=person_id)
     return [PersonVersionOut.model_validate(v, from_attributes=True)
@@ -133,7 +134,7 @@ def person_history(person_id: int, session: SessionDep, principal: Analyst) -> l
 
 @router.post("/{person_id}/photos", response_model=PhotoOut, status_code=201, operation_id="add_person_photo",
              responses=responses(404, 413, 415))
-async def add_photo(person_id: int, session: SessionDep, principal: Analyst,
+async def add_photo(person_id: PathId, session: SessionDep, principal: Analyst,
                     photo: Annotated[UploadFile, File(description="JPEG, PNG or WebP")]) -> PhotoOut:
     limit = get_settings().max_photo_bytes
     data = await photo.read(limit + 1)
@@ -147,7 +148,7 @@ async def add_photo(person_id: int, session: SessionDep, principal: Analyst,
 @router.get("/{person_id}/photos/{photo_id}", operation_id="get_person_photo", response_class=Response,
             responses={200: {"content": {"image/jpeg": {}, "image/png": {}, "image/webp": {}}},
                        **responses(404)})
-def get_photo(person_id: int, photo_id: int, session: SessionDep, principal: Officer) -> Response:
+def get_photo(person_id: PathId, photo_id: PathId, session: SessionDep, principal: Officer) -> Response:
     photo = repository.photo(session, person_id, photo_id)
     if photo is None:
         raise NotFound(f"no photo {photo_id} on person {person_id}")

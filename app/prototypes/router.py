@@ -8,6 +8,7 @@ from fastapi import APIRouter, Response
 from pydantic import BaseModel
 
 from app import vocabulary as vocab
+from app.common.types import PathId
 from app.audit.service import record
 from app.auth.deps import Officer
 from app.common.attributes import Description
@@ -64,7 +65,7 @@ def post_composite(description: Description, _: Officer) -> Response:
 
 @router.get("/persons/{person_id}/composite.svg", operation_id="person_composite_svg", response_class=Response,
             responses={**SVG_RESPONSE, **responses(404)})
-def person_composite(person_id: int, session: SessionDep, principal: Officer) -> Response:
+def person_composite(person_id: PathId, session: SessionDep, principal: Officer) -> Response:
     """A record's own composite, shown where the record has no photo."""
     person = get_active(session, person_id)
     record(session, principal.actor, "person.composite_view", object_type="person", object_id=person_id)

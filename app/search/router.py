@@ -10,6 +10,7 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
+from app.common.types import PathId
 from app.audit.service import record
 from app.auth.deps import Officer, Principal
 from app.cases import service as cases
@@ -25,7 +26,7 @@ from app.search.schemas import (
     CaseSearchIn,
     LineupIn,
     LineupOut,
-    MethodOut,
+    SearchMethodOut,
     SearchIn,
     SearchOut,
     SearchResult,
@@ -89,10 +90,10 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
                      stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
 
 
-@router.get("/search/methods", response_model=list[MethodOut], operation_id="list_search_methods",
+@router.get("/search/methods", response_model=list[SearchMethodOut], operation_id="list_search_methods",
             responses=responses())
-def list_methods(_: Officer) -> list[MethodOut]:
-    return [MethodOut(**m) for m in service.methods()]
+def list_methods(_: Officer) -> list[SearchMethodOut]:
+    return [SearchMethodOut(**m) for m in service.methods()]
 
 
 @router.post("/search", response_model=SearchOut, operation_id="search", responses=responses(404))
@@ -109,7 +110,7 @@ def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, principa
 
 @router.post("/cases/{case_id}/search", response_model=SearchOut, operation_id="search_case",
              responses=responses(404))
-def search_case(case_id: int, body: CaseSearchIn, session: SessionDep, reader: ReadSessionDep,
+def search_case(case_id: PathId, body: CaseSearchIn, session: SessionDep, reader: ReadSessionDep,
                 principal: Officer) -> SearchOut:
     """Searches with a case's statements (every current one, or those named), fused into one ranking.
 
@@ -135,7 +136,7 @@ def search_case(case_id: int, body: CaseSearchIn, session: SessionDep, reader: R
 
 @router.get("/cases/{case_id}/searches", response_model=list[SearchRunOut], operation_id="list_case_searches",
             responses=responses(404))
-def case_searches(case_id: int, reader: ReadSessionDep, principal: Officer) -> list[SearchRunOut]:
+def case_searches(case_id: PathId, reader: ReadSessionDep, principal: Officer) -> list[SearchRunOut]:
     cases.get_case(reader, case_id, principal)
     runs = reader.scalars(select(SearchRun).where(SearchRun.case_id == case_id).order_by(SearchRun.id.desc()))
     return [SearchRunOut.model_validate(r, from_attributes=True) for r in runs]

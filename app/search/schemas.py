@@ -3,6 +3,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
+from app.common.types import RefId
 from pydantic import BaseModel, Field, field_validator, model_validator
 
 from app import vocabulary as vocab
@@ -35,7 +36,7 @@ class SearchIn(BaseModel):
     confidences: Confidences | list[Confidences] | None = Field(
         default=None, description="sure / unsure per answer; one map, or one per description")
     condition: Condition | None = Field(default=None, description="viewed or forensic, if known")
-    case_id: int | None = None
+    case_id: RefId | None = None
 
     @field_validator("trusted")
     @classmethod
@@ -70,7 +71,7 @@ class SearchIn(BaseModel):
 class CaseSearchIn(BaseModel):
     method: MethodName = "witness_model"  # type: ignore[valid-type]
     limit: int = Field(default=30, ge=1, le=100)
-    statement_ids: list[int] | None = Field(default=None, description="default: every current statement")
+    statement_ids: list[RefId] | None = Field(default=None, description="default: every current statement")
     trusted: list[str] | None = None
     threshold: float | None = Field(default=None, ge=0.0, le=1.0)
     use_confidences: bool = True
@@ -106,7 +107,7 @@ class SearchOut(BaseModel):
     witnesses: int = 1
 
 
-class MethodOut(BaseModel):
+class SearchMethodOut(BaseModel):
     name: str
     description: str
     learned: bool = False
@@ -124,7 +125,7 @@ class SearchRunOut(BaseModel):
 
 
 class LineupIn(BaseModel):
-    suspect_person_id: int
+    suspect_person_id: RefId
     description: Description | None = None
     descriptions: list[Description] | None = Field(default=None, min_length=1, max_length=MAX_WITNESSES)
     n: int = Field(default=5, ge=1, le=20)

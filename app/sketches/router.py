@@ -6,7 +6,10 @@ from typing import Annotated, Literal
 
 from fastapi import APIRouter, BackgroundTasks, Query, Request, Response
 from pydantic import ValidationError
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.formparsers import MultiPartException
 
+from app.common.types import MAX_ID, PathId, QueryId
 from app.auth.deps import Officer
 from app.cases import service as cases
 from app.common.bodies import read_limited
@@ -44,7 +47,12 @@ async def create_sketch(request: Request, session: SessionDep, principal: Office
     content_type = request.headers.get("content-type", "").split(";")[0].strip().lower()
     settings = get_settings()
     if content_type == "multipart/form-data":
-        form = await request.form(max_files=1, max_fields=5, max_part_size=settings.max_photo_bytes + 1)
+        try:
+            form = await request.form(max_files=1, max_fields=5, max_part_size=settings.max_photo_bytes + 1)
+        except (MultiPartException, StarletteHTTPException) as error:
+            message = getattr(error, "message", None) or getattr(error, "detail", "")
+            raise InvalidInput(f"the multipart form is not acceptable: {message}; send the field 'photo' "
+                               "(and optionally 'case_id')", {"field": "photo"}) from None
         upload = form.get("photo")
         if upload is None or isinstance(upload, str):
             raise InvalidInput("photo: attach the photograph as the multipart field 'photo'", {"field": "photo"})
@@ -59,6 +67,8 @@ async def create_sketch(request: Request, session: SessionDep, principal: Office
         raw_case = form.get("case_id")
         try:
             case_id = int(raw_case) if raw_case not in (None, "") else None  # type: ignore[arg-type]
+            if case_id is not None and not 1 <= case_id <= MAX_ID:
+                raise ValueError
         except ValueError:
             raise InvalidInput("case_id: must be an integer", {"field": "case_id"}) from None
         job = service.create_job(session, principal, kind="photo", description=None, photo=data,
@@ -89,26 +99,26 @@ async def create_sketch(request: Request, session: SessionDep, principal: Office
 
 
 @router.get("", response_model=list[SketchOut], operation_id="list_sketches", responses=responses(404))
-def list_sketches(session: SessionDep, principal: Officer, case_id: int | None = None,
+def list_sketches(session: SessionDep, principal: Officer, case_id: QueryId = None,
                   limit: Annotated[int, Query(ge=1, le=200)] = 50) -> list[SketchOut]:
     return [_out(session, job) for job in service.list_jobs(session, principal, case_id, limit)]
 
 
 @router.get("/{job_id}", response_model=SketchOut, operation_id="get_sketch", responses=responses(404))
-def get_sketch(job_id: int, session: SessionDep, principal: Officer) -> SketchOut:
+def get_sketch(job_id: PathId, session: SessionDep, principal: Officer) -> SketchOut:
     return _out(session, service.visible_job(session, job_id, principal))
 
 
 @router.post("/{job_id}/cancel", response_model=SketchOut, operation_id="cancel_sketch",
              responses=responses(404, 409))
-def cancel_sketch(job_id: int, session: SessionDep, principal: Officer) -> SketchOut:
+def cancel_sketch(job_id: PathId, session: SessionDep, principal: Officer) -> SketchOut:
     return _out(session, service.cancel(session, job_id, principal))
 
 
 @router.get("/{job_id}/{name}", operation_id="get_sketch_file", response_class=Response,
             responses={200: {"content": {"image/svg+xml": {}, "image/png": {}, "application/json": {},
                                          "text/html": {}}}, **responses(404)})
-def get_sketch_file(job_id: int, name: FileName, session: SessionDep, principal: Officer) -> Response:
+def get_sketch_file(job_id: PathId, name: FileName, session: SessionDep, principal: Officer) -> Response:
     """strokes.svg, drawing.svg/png (what the arm drew), trajectory.json (NAOqi), scene.html (3-D view)."""
     service.visible_job(session, job_id, principal)
     row = service.get_file(session, job_id, name)

@@ -3,6 +3,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
+from app.common.types import RefId
 from pydantic import BaseModel, Field
 
 from app.common.attributes import Description
@@ -12,8 +13,8 @@ Status = Literal["queued", "running", "done", "failed", "cancelled"]
 
 class SketchIn(BaseModel):
     description: Description | None = Field(default=None, description="the witness's answers; or statement_id")
-    statement_id: int | None = Field(default=None, description="draw this statement's answers")
-    case_id: int | None = None
+    statement_id: RefId | None = Field(default=None, description="draw this statement's answers")
+    case_id: RefId | None = None
 
 
 class SketchCreated(BaseModel):

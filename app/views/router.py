@@ -4,6 +4,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, BackgroundTasks, Query, Request, Response
 
+from app.common.types import MAX_ID, PathId
 from app.auth.deps import Analyst
 from app.common.attributes import Condition
 from app.common.bodies import CSV_BODY, read_csv
@@ -48,7 +49,7 @@ async def import_views(request: Request, session: SessionDep, principal: Analyst
 def list_views(session: SessionDep, _: Analyst,
                person_external_id: Annotated[str | None, Query(max_length=64)] = None,
                condition: Condition | None = None,
-               offset: Annotated[int, Query(ge=0)] = 0,
+               offset: Annotated[int, Query(ge=0, le=MAX_ID)] = 0,
                limit: Annotated[int, Query(ge=1, le=500)] = 50) -> ViewPage:
     rows, total = service.page(session, person_external_id=person_external_id, condition=condition,
                                offset=offset, limit=limit)
@@ -56,7 +57,7 @@ def list_views(session: SessionDep, _: Analyst,
 
 
 @router.delete("/{view_id}", status_code=204, operation_id="delete_view", responses=responses(404))
-def delete_view(view_id: int, session: SessionDep, principal: Analyst, background: BackgroundTasks) -> Response:
+def delete_view(view_id: PathId, session: SessionDep, principal: Analyst, background: BackgroundTasks) -> Response:
     service.delete(session, view_id, principal.actor)
     _retrain(background)
     return Response(status_code=204)
