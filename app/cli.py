@@ -80,8 +80,11 @@ def cmd_create_user(args: argparse.Namespace) -> None:
 
 
 def cmd_seed(args: argparse.Namespace) -> None:
-    from app.seed import seed
+    from app.seed import generate_synthetic, seed
 
+    if args.regenerate:
+        print(generate_synthetic(get_settings().seed_dir))
+        return
     print(seed(force=args.force))
 
 
@@ -147,6 +150,8 @@ def main(argv: list[str] | None = None) -> None:
 
     p = sub.add_parser("seed", help="load seed_data/ into an empty database")
     p.add_argument("--force", action="store_true", help="load even if records exist (skips duplicates)")
+    p.add_argument("--regenerate", action="store_true",
+                   help="rewrite seed_data/synthetic_*.csv from the witness simulator (does not touch the database)")
     p.set_defaults(func=cmd_seed)
 
     p = sub.add_parser("evaluate", help="top-k accuracy of every ranking method on simulated witnesses")

@@ -63,6 +63,41 @@ def seed(force: bool = False) -> str:
     return "\n".join(report)
 
 
+SYNTHETIC_PERSONS = 300
+SYNTHETIC_VIEWS = 5  # per person and condition, as the thesis's 5 training views per class
+SYNTHETIC_SEED = 3_3_3_4  # section 3.3.3.4
+
+
+def generate_synthetic(directory: Path, persons: int = SYNTHETIC_PERSONS, views: int = SYNTHETIC_VIEWS,
+                       seed: int = SYNTHETIC_SEED) -> str:
+    """Writes synthetic_persons.csv and synthetic_views.csv with app.simulator (deterministic from seed)."""
+    import csv
+
+    from app import vocabulary as vocab
+    from app.simulator import simulate_population, simulate_views
+
+    population = simulate_population(persons, seed)
+    ids = [f"syn-{i + 1:04d}" for i in range(persons)]
+    with open(directory / "synthetic_persons.csv", "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(vocab.CSV_COLUMNS)
+        for external_id, record in zip(ids, population.records(), strict=True):
+            writer.writerow([external_id] + ["" if record.get(k) is None else record[k] for k in vocab.ATTRIBUTE_KEYS])
+    with open(directory / "synthetic_views.csv", "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(("person_external_id",) + vocab.ATTRIBUTE_KEYS + ("condition", "witness"))
+        count = 0
+        for offset, condition in enumerate(("viewed", "forensic")):
+            simulated = simulate_views(population, views, condition, seed=seed + 1 + offset,
+                                       witness_offset=offset * 10_000)
+            for row, description, witness in zip(simulated.person, simulated.descriptions(), simulated.witness,
+                                                 strict=True):
+                writer.writerow([ids[int(row)]] + ["" if description.get(k) is None else description[k]
+                                                   for k in vocab.ATTRIBUTE_KEYS] + [condition, f"sim-{int(witness)}"])
+                count += 1
+    return f"wrote {persons} synthetic records and {count} training views (seed {seed})"
+
+
 def _missing_only(session, path: Path) -> bytes:  # noqa: ANN001
     """With --force, rows whose external_id already exists are left out (the rest still all-or-nothing)."""
     lines = path.read_bytes().splitlines(keepends=True)
