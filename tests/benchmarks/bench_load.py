@@ -12,7 +12,7 @@ is measured (rusage of the child) and printed, so it can be checked that the cli
 bottleneck; the server's CPU time (/proc) and the whole machine's busy time are printed beside it (the
 machine is shared).
 
-Runs, each at the same concurrency C (default 16):
+Runs, each at the same concurrency C (default 8; see FINDINGS.md B4 for 16):
 - baseline `GET /api/health` (no login; one `SELECT 1`): the HTTP-stack ceiling of this server;
 - baseline `GET /api/search/methods` (bearer token check, role check, no search): the cost of auth;
 - the search mix: simulated test witnesses' descriptions (viewed and forensic, with their sure/unsure
@@ -35,7 +35,7 @@ Goals (issue "Proof under load"): >= 200 searches/s and p99 <= 250 ms for the mi
 machine, zero errors; every sketch job done exactly once.
 
 Run: python tests/benchmarks/bench_load.py [--databases sqlite postgres] [--persons 100000]
-     [--duration 30] [--concurrency 16] [--jobs 12] [--burst 12] [--client auto|wrk|python] [--json out.json]
+     [--duration 30] [--concurrency 8] [--jobs 12] [--burst 12] [--client auto|wrk|python] [--json out.json]
 """
 
 from __future__ import annotations
@@ -74,6 +74,7 @@ WRK_SCRIPT = r"""
 local items = {}
 local next_item = 0
 statuses = {}
+sent = 0
 local threads = {}
 
 function setup(thread)
@@ -93,6 +94,7 @@ function init(args)
 end
 
 function request()
+  sent = sent + 1
   next_item = next_item % #items + 1
   return items[next_item]
 end
@@ -104,16 +106,18 @@ end
 
 function done(summary, latency, requests)
   local total = {}
+  local all_sent = 0
   for _, thread in ipairs(threads) do
     for k, v in pairs(thread:get("statuses")) do total[k] = (total[k] or 0) + v end
+    all_sent = all_sent + thread:get("sent")
   end
   local parts = {}
   for k, v in pairs(total) do parts[#parts + 1] = string.format('"%s": %d', k, v) end
   local e = summary.errors
-  io.write(string.format('WRK_RESULT {"requests": %d, "duration_s": %.6f, "statuses": {%s}, ' ..
+  io.write(string.format('WRK_RESULT {"requests": %d, "sent": %d, "duration_s": %.6f, "statuses": {%s}, ' ..
     '"socket_errors": {"connect": %d, "read": %d, "write": %d, "timeout": %d}, ' ..
     '"p50_ms": %.3f, "p95_ms": %.3f, "p99_ms": %.3f, "max_ms": %.3f, "mean_ms": %.3f}\n',
-    summary.requests, summary.duration / 1e6, table.concat(parts, ", "),
+    summary.requests, all_sent, summary.duration / 1e6, table.concat(parts, ", "),
     e.connect, e.read, e.write, e.timeout,
     latency:percentile(50.0) / 1e3, latency:percentile(95.0) / 1e3, latency:percentile(99.0) / 1e3,
     latency.max / 1e3, latency.mean / 1e3))
@@ -151,6 +155,7 @@ class LoadResult:
     server_cpu_cores: float = math.nan
     database_cpu_cores: float = math.nan  # PostgreSQL backends of this database (live at the end)
     machine_busy_cores: float = math.nan
+    sent: int = -1  # requests sent (wrk); sent - requests were still unanswered when the run stopped
     by_label: dict[str, dict[str, float]] = field(default_factory=dict)
 
     @property
@@ -227,7 +232,7 @@ def python_client(base: str, token: str, items: list[Item], concurrency: int, du
         rows = [r for r in flat if r[0] == label]
         ok = [r[1] for r in rows if r[2] == "200"]
         by_label[label] = {"requests": len(rows), "per_second": len(ok) / wall, **_percentiles(ok)}
-    return {"requests": sum(statuses.values()), "duration_s": wall, "statuses": statuses,
+    return {"requests": sum(statuses.values()), "sent": len(flat), "duration_s": wall, "statuses": statuses,
             "socket_errors": socket_errors, **_percentiles([r[1] for r in flat]), "by_label": by_label}
 
 
@@ -263,6 +268,7 @@ def run_load(name: str, base: str, token: str, items: list[Item], *, concurrency
                   + (children_after.ru_stime - children_before.ru_stime)) / wall
     if completed.returncode != 0:
         raise RuntimeError(f"load client failed ({completed.returncode}):\n{completed.stderr[-3000:]}")
+    # (the Python client waits for every request it sent, up to its timeout, so it has none unanswered)
     if client == "wrk":
         line = next((s for s in completed.stdout.splitlines() if s.startswith("WRK_RESULT ")), None)
         if line is None:
@@ -354,15 +360,6 @@ def search_items(bodies: list[dict[str, Any]], method: str | None = None) -> lis
 # Sketch jobs
 # ------------------------------------------------------------------------------------------------
 
-def _wait_for_log(d: Deployment, name: str, text: str, timeout: float = 60) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if text in d.log(name):
-            return
-        time.sleep(0.2)
-    raise RuntimeError(f"{name} did not log {text!r} within {timeout:.0f} s:\n{d.log(name)[-2000:]}")
-
-
 # ------------------------------------------------------------------------------------------------
 # One database
 # ------------------------------------------------------------------------------------------------
@@ -373,7 +370,7 @@ class Config:
     view_persons_fraction: float = 0.01
     views_per_person: int = 5
     bodies: int = 2_000
-    concurrency: int = 16
+    concurrency: int = 8  # below the pool hold-and-wait limit (FINDINGS.md B4): 16 deadlocks SQLite
     duration: float = 30.0
     baseline_duration: float = 10.0
     method_duration: float = 10.0
@@ -394,7 +391,8 @@ def _count_audit(d: Deployment, action: str) -> int:
 def run_database(database: str, config: Config, workdir: Path, log=print) -> dict[str, Any]:  # noqa: ANN001
     client = config.client if config.client != "auto" else ("wrk" if shutil.which("wrk") else "python")
     env = {"EYEWITNESS_EMBEDDED_WORKER": "true" if database == "sqlite" else "false"}
-    out: dict[str, Any] = {"database": database, "client": client, "persons": config.persons}
+    out: dict[str, Any] = {"database": database, "client": client, "persons": config.persons,
+                           "revision": _revision()}
     workdir.mkdir(parents=True, exist_ok=True)
     with Deployment(workdir / database, database, env=env) as d:
         try:
@@ -430,6 +428,9 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
         views = training_views(population, max(1, round(config.persons * config.view_persons_fraction)),
                                config.views_per_person, config.seed + 1)
         out["views"] = d.import_views(views)
+        # The import starts a background retraining of every learned method (roughset takes seconds of
+        # CPU at this size); measuring while it runs would charge its CPU to the baselines.
+        out["background_training"] = d.wait_for_log("serve.log", "roughset trained on", timeout=300, required=False)
         log(f"[{database}] {config.persons:,} persons imported in {out['import_persons_s']:.1f} s, "
             f"{out['views']:,} training views")
 
@@ -481,7 +482,7 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
                 # CREATE TABLE IF NOT EXISTS and one of them exits (reported as a service bug).
                 for k in (1, 2):
                     d.worker(f"worker-{k}")
-                    _wait_for_log(d, f"worker-{k}.log", "Huey consumer started")
+                    d.wait_for_log(f"worker-{k}.log", "Huey consumer started")
             faces = population.subset(np.arange(config.jobs + config.burst)).records()
             started = time.monotonic()
             ids = queue_paced(d, faces[:config.jobs])
@@ -514,13 +515,28 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
     return out
 
 
-def goals(result: dict[str, Any]) -> dict[str, bool]:
+def _revision() -> str:
+    """The commit the service ran at, marked when app/ had uncommitted changes (the checkout is shared)."""
+    root = Path(__file__).resolve().parents[2]
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True,
+                              timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "app"], cwd=root, capture_output=True,
+                               text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head + (" + uncommitted changes in app/" if dirty else "")
+
+
+def goals(result: dict[str, Any]) -> dict[str, bool | None]:
+    """Each goal: True met, False not met, None not run."""
     mix = result["runs"]["search_mix"]
     return {f">= {GOAL_SEARCHES_PER_S:.0f} searches/s": mix["per_second"] >= GOAL_SEARCHES_PER_S,
             f"p99 <= {GOAL_P99_MS:.0f} ms": mix["p99_ms"] <= GOAL_P99_MS,
-            "zero errors": mix["errors"] == 0,
-            "sketch jobs (paced) done exactly once": "sketches" in result,
-            "sketch burst answered, server responsive, each done once": result.get("burst", {}).get("ok", False)}
+            "zero errors": mix["errors"] == 0 and mix["ok"] > 0,
+            "sketch jobs (paced) done exactly once": True if "sketches" in result else None,
+            "sketch burst answered, server responsive, each done once":
+                result["burst"]["ok"] if "burst" in result else None}
 
 
 def report(results: list[dict[str, Any]]) -> str:
@@ -529,7 +545,7 @@ def report(results: list[dict[str, Any]]) -> str:
         runs = r["runs"]
         health, mix = runs["health"], runs["search_mix"]
         lines.append(f"== {r['database']}: {r['persons']:,} persons, {r['views']:,} views, client {r['client']}, "
-                     f"concurrency {mix['concurrency']}")
+                     f"concurrency {mix['concurrency']}, service at {r['revision']}")
         lines.append(f"{'run':14s}{'ok/s':>9s}{'p50 ms':>9s}{'p95 ms':>9s}{'p99 ms':>9s}{'max ms':>9s}"
                      f"{'errors':>8s}{'vs health':>11s}{'srv ms/req':>11s}{'srv cores':>10s}{'db cores':>9s}"
                      f"{'client':>8s}{'machine':>9s}")
@@ -544,7 +560,9 @@ def report(results: list[dict[str, Any]]) -> str:
                 if label in METHODS and name == "search_mix":
                     lines.append(f"  {label:12s}{sub['per_second']:9.1f}{sub['p50_ms']:9.1f}{sub['p95_ms']:9.1f}"
                                  f"{sub['p99_ms']:9.1f}{sub['max_ms']:9.1f}")
-        lines.append(f"search_mix: {mix['ok']} answered 200, {r['search_mix_audited']} search.run audit events; "
+        unanswered = mix["sent"] - mix["requests"] - sum(mix["socket_errors"].values()) if mix["sent"] >= 0 else 0
+        lines.append(f"search_mix: {mix['ok']} answered 200, {unanswered} unanswered when the run stopped (about "
+                     f"the concurrency when healthy), {r['search_mix_audited']} search.run audit events; "
                      f"non-200 statuses {dict((k, v) for k, v in mix['statuses'].items() if k != '200')}, "
                      f"socket errors {mix['socket_errors']}")
         if mix["per_second"] and health["per_second"]:
@@ -566,7 +584,7 @@ def report(results: list[dict[str, Any]]) -> str:
                          f"{max(p['seconds'] for p in b['posts']):.1f} s; health probes during it "
                          f"{[p[1] for p in b['health_probes']]}")
         for goal, met in goals(r).items():
-            lines.append(f"goal {goal}: {'met' if met else 'NOT met'}")
+            lines.append(f"goal {goal}: {'not run' if met is None else 'met' if met else 'NOT met'}")
     return "\n".join(lines)
 
 

@@ -133,6 +133,17 @@ class Deployment:
     def worker(self, name: str = "worker", **extra_env: str) -> subprocess.Popen:
         return self.start("worker", log=f"{name}.log", **extra_env)
 
+    def wait_for_log(self, name: str, text: str, timeout: float = 60, required: bool = True) -> bool:
+        """Waits until the process log ``name`` contains ``text``; False (or an error if required) on timeout."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if text in self.log(name):
+                return True
+            time.sleep(0.2)
+        if required:
+            raise RuntimeError(f"{name} did not log {text!r} within {timeout:.0f} s:\n{self.log(name)[-2000:]}")
+        return False
+
     def log(self, name: str = "serve.log") -> str:
         path = self.tmp / name
         return path.read_text(errors="replace") if path.exists() else ""
