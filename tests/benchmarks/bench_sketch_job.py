@@ -40,7 +40,7 @@ def main(scene_fps_baseline: float = 60.0) -> dict:
         figures[kind] = wall
         print(f"{kind:9s} job: {wall:6.2f} s wall (goal <= 15 s)  " +
               "  ".join(f"{k}={out.metrics[k]:.3g}" for k in KEYS) +
-              f"  files={sorted(out.files)}  scene={len(out.files['scene.html']) / 1e6:.2f} MB")
+              f"  files={sorted(out.files)}  scene={len(out.files['scene.html'][1]) / 1e6:.2f} MB")
         assert out.metrics["ik_unreachable"] == 0 and out.metrics["trace_mean_error_mm"] <= 1.0
     default_fps = pipeline.SCENE_FPS
     pipeline.SCENE_FPS = scene_fps_baseline
