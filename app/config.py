@@ -31,6 +31,11 @@ class Settings(BaseSettings):
     cookie_secure: bool = False  # set true behind TLS in production
     cookie_name: str = "eyewitness_session"
 
+    # Requests run in a thread pool of this size; the database pool holds two connections per thread
+    # (a request may hold its read session while its write session asks for one), so it cannot starve.
+    request_threads: int = 16
+    db_lock_timeout_ms: int = 10_000  # PostgreSQL: a lock waited on longer becomes a clean 503
+
     # Jobs: the embedded default runs a worker inside `serve`; PostgreSQL deployments run `worker`s.
     embedded_worker: bool | None = None  # None: on for SQLite, off for PostgreSQL
     worker_threads: int = 1

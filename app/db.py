@@ -37,7 +37,9 @@ def make_engine(url: str) -> Engine:
             from pathlib import Path
 
             Path(path).parent.mkdir(parents=True, exist_ok=True)
-        engine = create_engine(url, connect_args={"check_same_thread": False, "timeout": 30})
+        threads = get_settings().request_threads
+        engine = create_engine(url, connect_args={"check_same_thread": False, "timeout": 30},
+                               pool_size=2 * threads, max_overflow=8, pool_timeout=30)
 
         @event.listens_for(engine, "connect")
         def _sqlite_pragmas(dbapi_connection, _record):  # noqa: ANN001
@@ -62,7 +64,10 @@ def make_engine(url: str) -> Engine:
 
         return engine
     # pre_ping: a restarted PostgreSQL costs the next request one reconnect, not an error.
-    return create_engine(url, pool_pre_ping=True, pool_size=10, max_overflow=20, pool_timeout=10)
+    settings = get_settings()
+    return create_engine(url, pool_pre_ping=True, pool_size=2 * settings.request_threads, max_overflow=8,
+                         pool_timeout=10,
+                         connect_args={"options": f"-c lock_timeout={int(settings.db_lock_timeout_ms)}"})
 
 
 @lru_cache

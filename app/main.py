@@ -50,6 +50,10 @@ def create_app() -> FastAPI:
     async def lifespan(app: FastAPI):  # noqa: ANN202
         from app.jobs.runner import start_embedded_worker, stop_embedded_worker
 
+        # Bound the request threads so the database pool (2 per thread) can never be exhausted.
+        import anyio.to_thread
+
+        anyio.to_thread.current_default_thread_limiter().total_tokens = settings.request_threads
         consumer = start_embedded_worker() if settings.embedded_worker else None
         try:
             yield

@@ -31,3 +31,12 @@ async def read_csv(request: Request, limit: int) -> bytes:
         raise UnsupportedMediaType(f"Send the file as a text/csv body (got {content_type or 'no content type'}).",
                                    {"expected": "text/csv"})
     return await read_limited(request, limit, "The CSV file")
+
+
+async def csv_body(request: Request) -> bytes:
+    """Dependency: the CSV body, read on the event loop so the (sync) endpoint can do database work
+    in the thread pool. Endpoints that touch the database must never be ``async def``: a blocking call
+    on the loop stalls every request, and can deadlock against a commit that needs the loop."""
+    from app.config import get_settings
+
+    return await read_csv(request, get_settings().max_csv_bytes)

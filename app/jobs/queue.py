@@ -26,7 +26,23 @@ def get_huey() -> Huey:
         settings.data_dir.mkdir(parents=True, exist_ok=True)
         return SqliteHuey(name="eyewitness", filename=path, utc=True)
     dsn = url.replace("postgresql+psycopg://", "postgresql://", 1)
-    return PostgresHuey(name="eyewitness", dsn=dsn, utc=True)
+    return _postgres_huey(dsn)
+
+
+_SCHEMA_LOCK = 7_204_116
+
+
+def _postgres_huey(dsn: str) -> Huey:
+    """PostgresHuey creates its tables on construction with CREATE TABLE IF NOT EXISTS, which is not safe
+    when several workers start at once (duplicate pg_type rows): serialise it on an advisory lock."""
+    import psycopg
+
+    with psycopg.connect(dsn, autocommit=True) as conn:
+        conn.execute("SELECT pg_advisory_lock(%s)", (_SCHEMA_LOCK,))
+        try:
+            return PostgresHuey(name="eyewitness", dsn=dsn, utc=True)
+        finally:
+            conn.execute("SELECT pg_advisory_unlock(%s)", (_SCHEMA_LOCK,))
 
 
 huey = get_huey()

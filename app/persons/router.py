@@ -2,13 +2,13 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, File, Query, Request, Response, UploadFile
+from fastapi import APIRouter, Depends, File, Query, Response, UploadFile
 from fastapi.responses import StreamingResponse
 
 from app.common.types import MAX_ID, PathId
 from app.audit.service import record
 from app.auth.deps import Analyst, Officer
-from app.common.bodies import CSV_BODY, read_csv, read_limited
+from app.common.bodies import CSV_BODY, csv_body
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import InvalidInput, NotFound, responses
@@ -87,9 +87,8 @@ def export_persons(session: SessionDep, principal: Analyst) -> StreamingResponse
 
 @router.post("/import", response_model=ImportResult, operation_id="import_persons",
              openapi_extra=CSV_BODY, responses=responses(413, 415))
-async def import_persons(request: Request, session: SessionDep, principal: Analyst) -> ImportResult:
+def import_persons(body: Annotated[bytes, Depends(csv_body)], session: SessionDep, principal: Analyst) -> ImportResult:
     """All-or-nothing CSV import: a file with any bad row stores nothing and lists every bad row."""
-    body = await read_csv(request, get_settings().max_csv_bytes)
     created = service.import_csv(session, body, principal.actor)
     return ImportResult(created=created, errors=[])
 
@@ -134,10 +133,10 @@ def person_history(person_id: PathId, session: SessionDep, principal: Analyst) -
 
 @router.post("/{person_id}/photos", response_model=PhotoOut, status_code=201, operation_id="add_person_photo",
              responses=responses(404, 413, 415))
-async def add_photo(person_id: PathId, session: SessionDep, principal: Analyst,
-                    photo: Annotated[UploadFile, File(description="JPEG, PNG or WebP")]) -> PhotoOut:
+def add_photo(person_id: PathId, session: SessionDep, principal: Analyst,
+              photo: Annotated[UploadFile, File(description="JPEG, PNG or WebP")]) -> PhotoOut:
     limit = get_settings().max_photo_bytes
-    data = await photo.read(limit + 1)
+    data = photo.file.read(limit + 1)
     if not data:
         raise InvalidInput("photo: the uploaded file is empty.", {"field": "photo"})
     row = service.add_photo(session, person_id, data, principal.actor)
@@ -158,4 +157,3 @@ def get_photo(person_id: PathId, photo_id: PathId, session: SessionDep, principa
                     headers={"Cache-Control": "private, no-store", "X-Content-Type-Options": "nosniff"})
 
 
-__all__ = ["router", "read_limited"]

@@ -86,6 +86,9 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
            detail={"method": method, "descriptions": descriptions, "case_id": case_id,
                    "statement_ids": statement_ids, "trusted": trusted, "threshold": threshold,
                    "returned": [r.person.id for r in results]})
+    # The writes come last and commit here, so the write lock (SQLite) / audit-chain lock (PostgreSQL)
+    # covers two inserts and a commit, not the building and serialising of the answer.
+    session.commit()
     return SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=run.id, results=results,
                      stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
 

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, BackgroundTasks, Query, Request, Response
+from fastapi import APIRouter, BackgroundTasks, Depends, Query, Request, Response
+from fastapi.exceptions import RequestValidationError
 from pydantic import ValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.formparsers import MultiPartException
@@ -15,7 +17,7 @@ from app.cases import service as cases
 from app.common.bodies import read_limited
 from app.config import get_settings
 from app.db import SessionDep
-from app.errors import InvalidInput, UnsupportedMediaType, responses
+from app.errors import InvalidInput, PayloadTooLarge, UnsupportedMediaType, responses
 from app.sketches import service
 from app.sketches.models import SketchJob
 from app.sketches.schemas import SketchCreated, SketchIn, SketchOut
@@ -39,11 +41,20 @@ def _out(session, job: SketchJob) -> SketchOut:  # noqa: ANN001
                      started_at=job.started_at, finished_at=job.finished_at)
 
 
-@router.post("", response_model=SketchCreated, status_code=202, operation_id="create_sketch",
-             openapi_extra=CREATE_BODY, responses=responses(404, 413, 415))
-async def create_sketch(request: Request, session: SessionDep, principal: Officer,
-                        background: BackgroundTasks) -> SketchCreated:
-    """Starts a sketch job from a description (JSON) or a photo (multipart field `photo`); poll its status."""
+@dataclass
+class SketchRequest:
+    """What POST /api/sketches was asked, parsed from JSON or multipart (no database work)."""
+
+    kind: str
+    description: dict | None = None
+    statement_id: int | None = None
+    case_id: int | None = None
+    photo: bytes | None = None
+    photo_type: str | None = None
+
+
+async def parse_sketch_request(request: Request) -> SketchRequest:
+    """Reads the body on the event loop; the endpoint itself is sync (database work in the thread pool)."""
     content_type = request.headers.get("content-type", "").split(";")[0].strip().lower()
     settings = get_settings()
     if content_type == "multipart/form-data":
@@ -58,8 +69,6 @@ async def create_sketch(request: Request, session: SessionDep, principal: Office
             raise InvalidInput("photo: attach the photograph as the multipart field 'photo'", {"field": "photo"})
         data = await upload.read(settings.max_photo_bytes + 1)
         if len(data) > settings.max_photo_bytes:
-            from app.errors import PayloadTooLarge
-
             raise PayloadTooLarge(f"photo: larger than the limit of {settings.max_photo_bytes:,} bytes",
                                   {"field": "photo"})
         if not data:
@@ -71,29 +80,34 @@ async def create_sketch(request: Request, session: SessionDep, principal: Office
                 raise ValueError
         except ValueError:
             raise InvalidInput("case_id: must be an integer", {"field": "case_id"}) from None
-        job = service.create_job(session, principal, kind="photo", description=None, photo=data,
-                                 photo_type=upload.content_type, case_id=case_id, statement_id=None)
-    elif content_type == "application/json":
+        return SketchRequest(kind="photo", case_id=case_id, photo=data, photo_type=upload.content_type)
+    if content_type == "application/json":
         raw = await read_limited(request, 64 * 1024, "The request body")
         try:
             body = SketchIn.model_validate_json(raw)
         except ValidationError as error:
-            from fastapi.exceptions import RequestValidationError
-
             raise RequestValidationError(error.errors()) from None
-        description = body.description.answers() if body.description is not None else None
-        case_id = body.case_id
-        if body.statement_id is not None:
-            statement = cases.get_statement(session, body.statement_id, principal)
-            description = description or dict(statement.answers)
-            case_id = case_id or statement.case_id
-        if description is None:
-            raise InvalidInput("give a description or a statement_id to draw", {"field": "description"})
-        job = service.create_job(session, principal, kind="description", description=description, photo=None,
-                                 photo_type=None, case_id=case_id, statement_id=body.statement_id)
-    else:
-        raise UnsupportedMediaType("Send JSON {description} or a multipart form with the field 'photo'.",
-                                   {"expected": ["application/json", "multipart/form-data"]})
+        return SketchRequest(kind="description",
+                             description=body.description.answers() if body.description is not None else None,
+                             statement_id=body.statement_id, case_id=body.case_id)
+    raise UnsupportedMediaType("Send JSON {description} or a multipart form with the field 'photo'.",
+                               {"expected": ["application/json", "multipart/form-data"]})
+
+
+@router.post("", response_model=SketchCreated, status_code=202, operation_id="create_sketch",
+             openapi_extra=CREATE_BODY, responses=responses(404, 413, 415))
+def create_sketch(asked: Annotated[SketchRequest, Depends(parse_sketch_request)], session: SessionDep,
+                  principal: Officer, background: BackgroundTasks) -> SketchCreated:
+    """Starts a sketch job from a description (JSON) or a photo (multipart field `photo`); poll its status."""
+    description, case_id = asked.description, asked.case_id
+    if asked.kind == "description" and asked.statement_id is not None:
+        statement = cases.get_statement(session, asked.statement_id, principal)
+        description = description or dict(statement.answers)
+        case_id = case_id or statement.case_id
+    if asked.kind == "description" and description is None:
+        raise InvalidInput("give a description or a statement_id to draw", {"field": "description"})
+    job = service.create_job(session, principal, kind=asked.kind, description=description, photo=asked.photo,
+                             photo_type=asked.photo_type, case_id=case_id, statement_id=asked.statement_id)
     background.add_task(service.enqueue, job.id)  # after the commit, so a worker can see the row
     return SketchCreated(id=job.id, status="queued")
 

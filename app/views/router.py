@@ -2,12 +2,12 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, BackgroundTasks, Query, Request, Response
+from fastapi import APIRouter, BackgroundTasks, Depends, Query, Response
 
 from app.common.types import MAX_ID, PathId
 from app.auth.deps import Analyst
 from app.common.attributes import Condition
-from app.common.bodies import CSV_BODY, read_csv
+from app.common.bodies import CSV_BODY, csv_body
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import responses
@@ -36,10 +36,9 @@ def create_view(session: SessionDep, principal: Analyst, body: ViewCreate, backg
 
 @router.post("/import", response_model=ViewImportResult, operation_id="import_views", openapi_extra=CSV_BODY,
              responses=responses(413, 415))
-async def import_views(request: Request, session: SessionDep, principal: Analyst,
-                       background: BackgroundTasks) -> ViewImportResult:
+def import_views(body: Annotated[bytes, Depends(csv_body)], session: SessionDep, principal: Analyst,
+                 background: BackgroundTasks) -> ViewImportResult:
     """CSV: person_external_id + the attribute columns (+ optional condition, witness); empty = unknown."""
-    body = await read_csv(request, get_settings().max_csv_bytes)
     created = service.import_csv(session, body, principal.actor)
     _retrain(background)
     return ViewImportResult(created=created)
