@@ -1,7 +1,9 @@
-"""End-to-end fixtures: the real server on a fresh SQLite database, driven by Debian's Chromium.
+"""End-to-end fixtures: the real server on a fresh database, driven by Debian's Chromium.
 
-One server per test session (migrate, seed, serve with the embedded worker), one browser; each test gets
-a new browser context (its own cookies) and leaves screenshots in test-artifacts/screenshots/.
+One server per test session (migrate, seed, serve), one browser; each test gets a new browser context (its
+own cookies) and leaves screenshots in test-artifacts/screenshots/. The database is a fresh SQLite file
+with the embedded worker, or, when TEST_DATABASE_URL is PostgreSQL, a fresh PostgreSQL database with a
+separate `python -m app worker` process: the deployed shape.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import TEST_DATABASE_URL
 from tests.e2e.support import AXE, CHROMIUM, CHROMIUM_ARGS, DESKTOP, DIST, PASSWORD, ROOT, TABLET, Server
 
 
@@ -34,12 +37,25 @@ def server() -> Iterator[Server]:
         pytest.fail("frontend/dist is not built: run `make frontend/dist/index.html` (make test does it)")
     tmp = Path(tempfile.mkdtemp(prefix="eyewitness-e2e-"))
     env = {k: v for k, v in os.environ.items() if not k.startswith("EYEWITNESS_")}
+    postgres = TEST_DATABASE_URL.startswith("postgres")
+    dbname = None
+    if postgres:
+        import psycopg
+
+        dbname = f"eyewitness_e2e_{os.getpid()}"
+        admin = TEST_DATABASE_URL.replace("postgresql+psycopg://", "postgresql://")
+        with psycopg.connect(admin, autocommit=True) as conn:
+            conn.execute(f'DROP DATABASE IF EXISTS "{dbname}" WITH (FORCE)')
+            conn.execute(f'CREATE DATABASE "{dbname}"')
+        database_url = TEST_DATABASE_URL.rsplit("/", 1)[0] + "/" + dbname
+    else:
+        database_url = f"sqlite:///{tmp / 'e2e.db'}"
     env.update({
-        "DATABASE_URL": f"sqlite:///{tmp / 'e2e.db'}",
+        "DATABASE_URL": database_url,
         "EYEWITNESS_DATA_DIR": str(tmp / "var"),
         "EYEWITNESS_INITIAL_PASSWORD": PASSWORD,
         "EYEWITNESS_FRONTEND_DIST": str(DIST),
-        "EYEWITNESS_EMBEDDED_WORKER": "true",
+        "EYEWITNESS_EMBEDDED_WORKER": "false" if postgres else "true",
         "EYEWITNESS_ENVIRONMENT": "development",
         "MUJOCO_GL": env.get("MUJOCO_GL", "disable"),
     })
@@ -51,6 +67,10 @@ def server() -> Iterator[Server]:
     port = _free_port()
     process = subprocess.Popen([python, "-m", "app", "serve", "--host", "127.0.0.1", "--port", str(port)],
                                cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
+    worker = None
+    if postgres:
+        worker = subprocess.Popen([python, "-m", "app", "worker"], cwd=ROOT, env=env, stdout=log,
+                                  stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 60
     while True:
@@ -68,13 +88,22 @@ def server() -> Iterator[Server]:
             pytest.fail(f"the server did not answer /api/health:\n{(tmp / 'server.log').read_text()[-3000:]}")
         time.sleep(0.3)
     yield Server(url, tmp / "var", process)
-    process.terminate()
-    try:
-        process.wait(timeout=15)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        process.wait(timeout=5)
+    for child in (process, worker):
+        if child is None:
+            continue
+        child.terminate()
+        try:
+            child.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            child.kill()
+            child.wait(timeout=5)
     log.close()
+    if dbname:
+        import psycopg
+
+        with psycopg.connect(TEST_DATABASE_URL.replace("postgresql+psycopg://", "postgresql://"),
+                             autocommit=True) as conn:
+            conn.execute(f'DROP DATABASE IF EXISTS "{dbname}" WITH (FORCE)')
     shutil.rmtree(tmp, ignore_errors=True)
 
 
