@@ -12,7 +12,7 @@ is measured (rusage of the child) and printed, so it can be checked that the cli
 bottleneck; the server's CPU time (/proc) and the whole machine's busy time are printed beside it (the
 machine is shared).
 
-Runs, each at the same concurrency C (default 8; see FINDINGS.md B4 for 16):
+Runs, each at the same concurrency C (default 8: the server is CPU-bound by then, see FINDINGS.md B4/B5):
 - baseline `GET /api/health` (no login; one `SELECT 1`): the HTTP-stack ceiling of this server;
 - baseline `GET /api/search/methods` (bearer token check, role check, no search): the cost of auth;
 - the search mix: simulated test witnesses' descriptions (viewed and forensic, with their sure/unsure
@@ -24,11 +24,11 @@ Any non-200 answer, socket error or client timeout is an error. The searches the
 Sketch jobs, against the embedded worker (SQLite) or two `python -m app worker` processes (PostgreSQL,
 embedded worker off; started one after the other, see FINDINGS.md B3):
 - paced: J description jobs (POST /api/sketches) queued one after another, each POST waiting only
-  until its job row is readable (a few ms; needed because a true burst deadlocks the service, B1/B2),
+  until its job row is readable (a few ms; a true burst deadlocked the service before bdca4ab, B2),
   so they are queued far faster than they run (~5 s each); waits for all, asserts each is done exactly
   once (attempts == 1, one `sketch.done` audit event) and prints the drain time (first job created ->
   last finished, from the job rows) and jobs/min;
-- burst (last, as it may leave the server hung): B POSTs at once from B threads while GET /api/health
+- burst (last, since before bdca4ab it left the server hung): B POSTs at once from B threads while GET /api/health
   is probed; passes when every POST answers 202, every probe answers, and each job is done once.
 
 Goals (issue "Proof under load"): >= 200 searches/s and p99 <= 250 ms for the mix on this 2-core
@@ -370,7 +370,7 @@ class Config:
     view_persons_fraction: float = 0.01
     views_per_person: int = 5
     bodies: int = 2_000
-    concurrency: int = 8  # below the pool hold-and-wait limit (FINDINGS.md B4): 16 deadlocks SQLite
+    concurrency: int = 8  # throughput is CPU-bound by 8; 16 only adds latency (and deadlocked before bdca4ab, B4)
     duration: float = 30.0
     baseline_duration: float = 10.0
     method_duration: float = 10.0
@@ -476,13 +476,13 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
         if "500" in runs["search_mix"].statuses or runs["search_mix"].errors:
             out["server_log_tail"] = d.log()[-4000:]
 
+        if database == "postgres" and (config.jobs > 0 or config.burst > 0):
+            # One after the other: two workers starting together on a fresh database raced in huey's
+            # CREATE TABLE IF NOT EXISTS and one of them exited (FINDINGS.md B3).
+            for k in (1, 2):
+                d.worker(f"worker-{k}")
+                d.wait_for_log(f"worker-{k}.log", "Huey consumer started")
         if config.jobs > 0:
-            if database == "postgres":
-                # One after the other: two workers starting together on a fresh database race in huey's
-                # CREATE TABLE IF NOT EXISTS and one of them exits (reported as a service bug).
-                for k in (1, 2):
-                    d.worker(f"worker-{k}")
-                    d.wait_for_log(f"worker-{k}.log", "Huey consumer started")
             faces = population.subset(np.arange(config.jobs + config.burst)).records()
             started = time.monotonic()
             ids = queue_paced(d, faces[:config.jobs])

@@ -195,8 +195,9 @@ class Deployment:
         return created
 
     def wait_readable(self, path: str, at_least: int, timeout: float = 60) -> None:
-        """Polls a listing until its total reaches ``at_least``: the service answers an import before its
-        transaction commits (FINDINGS.md B1), so the next request could otherwise miss the rows."""
+        """Polls a listing until its total reaches ``at_least``. Before 5a44c39 the service answered an import
+        before it committed (FINDINGS.md B1) and the next request could miss the rows; now the first poll
+        passes, which also checks that the import is visible."""
         deadline = time.monotonic() + timeout
         while True:
             response = httpx.get(f"{self.base}{path}", params={"limit": 1}, headers=self.token("analyst"), timeout=30)

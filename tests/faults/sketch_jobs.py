@@ -1,8 +1,9 @@
 """Queueing sketch jobs against a live deployment and checking that each one ran exactly once.
 
 Two ways to queue: ``paced`` (one POST at a time, each waiting until its job row is readable, so its
-transaction has committed: a workaround for FINDINGS.md B1/B2) and ``burst`` (every POST at once from
-its own thread, what a busy front desk does; the server must keep answering meanwhile).
+transaction has committed; it was the only way to queue without deadlocking the service before
+bdca4ab, FINDINGS.md B2) and ``burst`` (every POST at once from its own thread, what a busy front desk
+does; the server must keep answering meanwhile).
 """
 
 from __future__ import annotations
