@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from fastapi import Request
 
+from app.auth.deps import Analyst
+
 from app.errors import PayloadTooLarge, UnsupportedMediaType
 
 CSV_TYPES = ("text/csv", "application/csv")
@@ -33,10 +35,11 @@ async def read_csv(request: Request, limit: int) -> bytes:
     return await read_limited(request, limit, "The CSV file")
 
 
-async def csv_body(request: Request) -> bytes:
+async def analyst_csv_body(request: Request, _: Analyst) -> bytes:
     """Dependency: the CSV body, read on the event loop so the (sync) endpoint can do database work
     in the thread pool. Endpoints that touch the database must never be ``async def``: a blocking call
-    on the loop stalls every request, and can deadlock against a commit that needs the loop."""
+    on the loop stalls every request, and can deadlock against a commit that needs the loop.
+    The role is checked first: nobody uploads 20 MB before being known to be allowed to."""
     from app.config import get_settings
 
     return await read_csv(request, get_settings().max_csv_bytes)

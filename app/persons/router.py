@@ -8,7 +8,7 @@ from fastapi.responses import StreamingResponse
 from app.common.types import MAX_ID, PathId
 from app.audit.service import record
 from app.auth.deps import Analyst, Officer
-from app.common.bodies import CSV_BODY, csv_body
+from app.common.bodies import CSV_BODY, analyst_csv_body
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import InvalidInput, NotFound, responses
@@ -87,7 +87,7 @@ def export_persons(session: SessionDep, principal: Analyst) -> StreamingResponse
 
 @router.post("/import", response_model=ImportResult, operation_id="import_persons",
              openapi_extra=CSV_BODY, responses=responses(413, 415))
-def import_persons(body: Annotated[bytes, Depends(csv_body)], session: SessionDep, principal: Analyst) -> ImportResult:
+def import_persons(body: Annotated[bytes, Depends(analyst_csv_body)], session: SessionDep, principal: Analyst) -> ImportResult:
     """All-or-nothing CSV import: a file with any bad row stores nothing and lists every bad row."""
     created = service.import_csv(session, body, principal.actor)
     return ImportResult(created=created, errors=[])

@@ -53,8 +53,8 @@ class SketchRequest:
     photo_type: str | None = None
 
 
-async def parse_sketch_request(request: Request) -> SketchRequest:
-    """Reads the body on the event loop; the endpoint itself is sync (database work in the thread pool)."""
+async def parse_sketch_request(request: Request, _: Officer) -> SketchRequest:
+    """Reads the body on the event loop (after the role check); the endpoint itself is sync."""
     content_type = request.headers.get("content-type", "").split(";")[0].strip().lower()
     settings = get_settings()
     if content_type == "multipart/form-data":

@@ -7,7 +7,7 @@ from fastapi import APIRouter, BackgroundTasks, Depends, Query, Response
 from app.common.types import MAX_ID, PathId
 from app.auth.deps import Analyst
 from app.common.attributes import Condition
-from app.common.bodies import CSV_BODY, csv_body
+from app.common.bodies import CSV_BODY, analyst_csv_body
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import responses
@@ -36,7 +36,7 @@ def create_view(session: SessionDep, principal: Analyst, body: ViewCreate, backg
 
 @router.post("/import", response_model=ViewImportResult, operation_id="import_views", openapi_extra=CSV_BODY,
              responses=responses(413, 415))
-def import_views(body: Annotated[bytes, Depends(csv_body)], session: SessionDep, principal: Analyst,
+def import_views(body: Annotated[bytes, Depends(analyst_csv_body)], session: SessionDep, principal: Analyst,
                  background: BackgroundTasks) -> ViewImportResult:
     """CSV: person_external_id + the attribute columns (+ optional condition, witness); empty = unknown."""
     created = service.import_csv(session, body, principal.actor)
