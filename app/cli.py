@@ -54,7 +54,8 @@ def cmd_serve(args: argparse.Namespace) -> None:
         else:
             sys.exit("The database is not at the latest migration: run `python -m app migrate` first.")
     uvicorn.run("app.main:create_app", factory=True, host=args.host or settings.host,
-                port=args.port or settings.port, proxy_headers=False, log_level="info")
+                port=args.port or settings.port, proxy_headers=False, log_level="info",
+                workers=args.workers or settings.serve_workers)
 
 
 def cmd_worker(args: argparse.Namespace) -> None:
@@ -135,6 +136,7 @@ def main(argv: list[str] | None = None) -> None:
     p = sub.add_parser("serve", help="API + web console (+ the sketch worker in the embedded default)")
     p.add_argument("--host")
     p.add_argument("--port", type=int)
+    p.add_argument("--workers", type=int, help="server processes (default 1; each keeps its own caches)")
     p.set_defaults(func=cmd_serve)
 
     p = sub.add_parser("worker", help="a sketch-job worker process")

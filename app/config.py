@@ -34,6 +34,7 @@ class Settings(BaseSettings):
     # Requests run in a thread pool of this size; the database pool holds two connections per thread
     # (a request may hold its read session while its write session asks for one), so it cannot starve.
     request_threads: int = 16
+    serve_workers: int = 1  # uvicorn processes for `serve` (searches are CPU-bound: one per core)
     db_lock_timeout_ms: int = 10_000  # PostgreSQL: a lock waited on longer becomes a clean 503
 
     # Jobs: the embedded default runs a worker inside `serve`; PostgreSQL deployments run `worker`s.

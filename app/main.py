@@ -34,6 +34,55 @@ SCENE_CSP = ("default-src 'self' data: blob:; script-src 'self' 'unsafe-inline' 
              "connect-src 'self' data: blob:; font-src 'self' data:; frame-ancestors 'self'; object-src 'none'")
 
 
+SVG_CSP = "default-src 'none'; style-src 'unsafe-inline'; frame-ancestors 'self'"
+COMMON_HEADERS = ((b"x-content-type-options", b"nosniff"), (b"referrer-policy", b"no-referrer"),
+                  (b"permissions-policy", b"camera=(), geolocation=(), microphone=(self)"),
+                  (b"cross-origin-opener-policy", b"same-origin"))
+
+
+def security_headers_for(path: str) -> list[tuple[bytes, bytes]]:
+    """Which headers every answer gets, by path: API answers are never cached nor framed; the console may
+    frame only itself (the recorded 3-D view); pictures and scene pages carry their own CSP."""
+    if path.startswith("/api/"):
+        if path.endswith("/scene.html"):
+            csp, frames = SCENE_CSP, "SAMEORIGIN"
+        elif path.endswith(".svg"):
+            csp, frames = SVG_CSP, "SAMEORIGIN"
+        else:
+            csp, frames = API_CSP, "DENY"
+        return [(b"cache-control", b"no-store"), (b"content-security-policy", csp.encode()),
+                (b"x-frame-options", frames.encode())]
+    if path.startswith("/docs"):
+        return [(b"x-frame-options", b"DENY")]
+    return [(b"content-security-policy", CONSOLE_CSP.encode()), (b"x-frame-options", b"SAMEORIGIN")]
+
+
+class SecurityHeaders:
+    """A plain ASGI middleware (Starlette's BaseHTTPMiddleware costs a task and a queue per request)."""
+
+    def __init__(self, app) -> None:  # noqa: ANN001
+        self.app = app
+
+    async def __call__(self, scope, receive, send) -> None:  # noqa: ANN001
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        extra = security_headers_for(scope.get("path", ""))
+
+        async def with_headers(message) -> None:  # noqa: ANN001
+            if message["type"] == "http.response.start":
+                headers = list(message.get("headers", []))
+                names = {name.lower() for name, _ in headers}
+                overriding = {name for name, _ in extra if name in (b"cache-control", b"content-security-policy",
+                                                                     b"x-frame-options")}
+                headers = [(n, v) for n, v in headers if n.lower() not in overriding]
+                headers += [(n, v) for n, v in COMMON_HEADERS if n not in names] + extra
+                message = {**message, "headers": headers}
+            await send(message)
+
+        await self.app(scope, receive, with_headers)
+
+
 def _validation_detail(error: RequestValidationError) -> list[dict]:
     out = []
     for item in error.errors():
@@ -116,32 +165,7 @@ def create_app() -> FastAPI:
         return JSONResponse({"error": "internal_error", "message": f"Unexpected error (incident {incident}); "
                              "nothing was changed.", "detail": None}, status_code=500)
 
-    @app.middleware("http")
-    async def security_headers(request: Request, call_next):  # noqa: ANN001, ANN202
-        response: Response = await call_next(request)
-        path = request.url.path
-        headers = response.headers
-        headers.setdefault("X-Content-Type-Options", "nosniff")
-        headers.setdefault("Referrer-Policy", "no-referrer")
-        headers.setdefault("Permissions-Policy", "camera=(), geolocation=(), microphone=(self)")
-        headers.setdefault("Cross-Origin-Opener-Policy", "same-origin")
-        if path.startswith("/api/"):
-            headers["Cache-Control"] = "no-store"
-            if path.endswith("/scene.html"):
-                headers["Content-Security-Policy"] = SCENE_CSP
-                headers["X-Frame-Options"] = "SAMEORIGIN"
-            elif path.endswith(".svg"):
-                headers["Content-Security-Policy"] = "default-src 'none'; style-src 'unsafe-inline'; " \
-                                                     "frame-ancestors 'self'"
-            else:
-                headers.setdefault("Content-Security-Policy", API_CSP)
-                headers.setdefault("X-Frame-Options", "DENY")
-        elif path.startswith("/docs"):
-            headers.setdefault("X-Frame-Options", "DENY")
-        else:
-            headers.setdefault("Content-Security-Policy", CONSOLE_CSP)
-            headers.setdefault("X-Frame-Options", "SAMEORIGIN")
-        return response
+    app.add_middleware(SecurityHeaders)
 
     @app.get("/api/health", tags=["service"], operation_id="health")
     def health() -> JSONResponse:

@@ -379,6 +379,7 @@ class Config:
     job_timeout: float = 600.0
     client: str = "auto"
     seed: int = 2024
+    serve_workers: int = 1  # server processes (`serve --workers`); searches are CPU-bound
 
 
 def _count_audit(d: Deployment, action: str) -> int:
@@ -390,7 +391,8 @@ def _count_audit(d: Deployment, action: str) -> int:
 
 def run_database(database: str, config: Config, workdir: Path, log=print) -> dict[str, Any]:  # noqa: ANN001
     client = config.client if config.client != "auto" else ("wrk" if shutil.which("wrk") else "python")
-    env = {"EYEWITNESS_EMBEDDED_WORKER": "true" if database == "sqlite" else "false"}
+    env = {"EYEWITNESS_EMBEDDED_WORKER": "true" if database == "sqlite" else "false",
+           "EYEWITNESS_SERVE_WORKERS": str(config.serve_workers)}
     out: dict[str, Any] = {"database": database, "client": client, "persons": config.persons,
                            "revision": _revision()}
     workdir.mkdir(parents=True, exist_ok=True)
@@ -604,11 +606,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--burst", type=int, default=Config.burst)
     parser.add_argument("--client", choices=["auto", "wrk", "python"], default="auto")
     parser.add_argument("--seed", type=int, default=Config.seed)
+    parser.add_argument("--serve-workers", type=int, default=Config.serve_workers)
     parser.add_argument("--json", type=Path, help="also write every figure to this file")
     args = parser.parse_args(argv)
     config = Config(persons=args.persons, duration=args.duration, baseline_duration=args.baseline_duration,
                     method_duration=args.method_duration, concurrency=args.concurrency, jobs=args.jobs, burst=args.burst,
-                    client=args.client, seed=args.seed)
+                    client=args.client, seed=args.seed, serve_workers=args.serve_workers)
     results = []
     with tempfile.TemporaryDirectory(prefix="bench-load-") as tmp:
         for database in args.databases:
