@@ -64,8 +64,9 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
     person_ids = [int(outcome.gallery.ids[i]) for i in ranking.indices]
     rows = {p.id: p for p in reader.scalars(select(Person).where(Person.id.in_(person_ids)))}
     photos = persons.photos(reader, person_ids)
+    # The methods build explanations from plain Python types (their tests check it): no deep copy here.
     results = [SearchResult(rank=rank, score=float(score), person=to_out(rows[pid], photos[pid]),
-                            explanation=_json(explanation))
+                            explanation=explanation)
                for rank, (pid, score, explanation) in enumerate(zip(person_ids, ranking.scores,
                                                                     ranking.explanations, strict=True), start=1)
                if pid in rows]
