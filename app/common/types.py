@@ -40,8 +40,8 @@ class UTCDateTime(TypeDecorator):
 JSONType = JSON().with_variant(JSONB(), "postgresql")
 
 
-# Database ids fit a signed 64-bit integer; anything larger is refused as input, not crashed on.
-MAX_ID = 2**63 - 1
+# Ids are INTEGER columns (32-bit on PostgreSQL): anything larger is refused as input, not crashed on.
+MAX_ID = 2**31 - 1
 PathId = Annotated[int, Path(ge=1, le=MAX_ID)]
 QueryId = Annotated[int | None, Query(ge=1, le=MAX_ID)]
 RefId = Annotated[int, Field(ge=1, le=MAX_ID)]
