@@ -175,7 +175,7 @@ def read_header(data: bytes) -> ImageHeader:
     return ImageHeader(fmt, width, height)
 
 
-def _check_complete(data: bytes, header: ImageHeader) -> None:
+def check_complete(data: bytes, header: ImageHeader) -> None:
     """Decoders fill a truncated JPEG with grey instead of failing; refuse it before decoding."""
     if header.format == "jpeg":
         scan = data.find(b"\xff\xda")
@@ -190,7 +190,7 @@ def _check_complete(data: bytes, header: ImageHeader) -> None:
 def decode_grey(data: bytes) -> tuple[np.ndarray, ImageHeader]:
     """Checked upload -> (greyscale uint8 image, header). Multi-frame images give their first frame."""
     header = read_header(data)
-    _check_complete(data, header)
+    check_complete(data, header)
     long_side = max(header.width, header.height)
     flag = cv2.IMREAD_GRAYSCALE
     # decode large photos reduced (a JPEG is then scaled in the DCT, never held at full size)

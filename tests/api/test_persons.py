@@ -87,12 +87,12 @@ def test_photo_upload_and_download(client, analyst, officer):
     import numpy as np
 
     person = client.post("/api/persons", headers=analyst, json=person_payload("PH-1")).json()
-    image = np.full((64, 48, 3), 200, np.uint8)
+    image = np.full((128, 96, 3), 200, np.uint8)
     ok, png = cv2.imencode(".png", image)
     uploaded = client.post(f"/api/persons/{person['id']}/photos", headers=analyst,
                            files={"photo": ("face.png", png.tobytes(), "image/png")})
     assert uploaded.status_code == 201, uploaded.text
-    assert uploaded.json()["width"] == 48 and uploaded.json()["height"] == 64
+    assert uploaded.json()["width"] == 96 and uploaded.json()["height"] == 128
     served = client.get(uploaded.json()["url"], headers=officer)
     assert served.status_code == 200 and served.headers["content-type"] == "image/png"
     assert served.content == png.tobytes()
@@ -107,7 +107,7 @@ def test_photo_that_is_not_an_image_is_refused(client, analyst):
     truncated = b"\x89PNG\r\n\x1a\n" + b"\x00\x00\x00\rIHDR" + (100).to_bytes(4, "big") * 2 + b"\x08\x02"
     response = client.post(f"/api/persons/{person['id']}/photos", headers=analyst,
                            files={"photo": ("x.png", truncated, "image/png")})
-    assert response.status_code == 422 and "decoded" in response.json()["message"]
+    assert response.status_code == 422 and "truncated" in response.json()["message"]
     assert client.get(f"/api/persons/{person['id']}", headers=analyst).json()["photos"] == []
 
 
