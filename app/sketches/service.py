@@ -242,13 +242,26 @@ def execute(job_id: int, *, worker: str | None = None,
     return "done" if stored else "lost claim"
 
 
-def enqueue(job_id: int, delay: float | None = None) -> None:
+def enqueue(job_id: int, delay: float | None = None) -> bool:
+    """Send "run job N" to the queue; False if the queue could not take it (the sweeper re-sends it).
+
+    The queue's one connection dies with a database restart and Huey only notices on first use, so one
+    failed send is tried again on a fresh connection. A send that fails twice is not an error for the
+    caller: the job row stays queued and the sweeper (every minute, and at worker start) re-sends it.
+    """
     from app.sketches.tasks import run_sketch_job
 
-    if delay:
-        run_sketch_job.schedule(args=(job_id,), delay=delay)
-    else:
-        run_sketch_job(job_id)
+    for attempt in (1, 2):
+        try:
+            if delay:
+                run_sketch_job.schedule(args=(job_id,), delay=delay)
+            else:
+                run_sketch_job(job_id)
+            return True
+        except Exception as error:  # noqa: BLE001 - psycopg/sqlite3 errors from inside Huey's storage
+            log.warning("sketch job %s: queue send %d failed: %s", job_id, attempt, error)
+    log.error("sketch job %s: not sent to the queue; the sweeper will re-send it", job_id)
+    return False
 
 
 def sweep() -> dict[str, list[int]]:

@@ -114,6 +114,19 @@ def statements(server: Server, case_id: int, username: str = "officer") -> list[
     return body  # type: ignore[return-value]
 
 
+def draft_when(server: Server, case_id: int, ready, timeout: float = 10.0) -> dict:
+    """The case's server-side draft once `ready(data)` holds: the console saves after it moves on."""
+    deadline = time.monotonic() + timeout
+    while True:
+        status, draft = server.api("GET", f"/api/cases/{case_id}/draft", token=server.token("officer"))
+        assert status == 200, draft
+        data = draft["data"] if isinstance(draft, dict) else None
+        if data is not None and ready(data):
+            return data
+        assert time.monotonic() < deadline, f"the draft never got there: {data}"
+        time.sleep(0.1)
+
+
 def has_endpoint(server: Server, method: str, path: str) -> bool:
     status, schema = server.api("GET", "/api/openapi.json")
     return status == 200 and method.lower() in schema.get("paths", {}).get(path, {})  # type: ignore[union-attr]

@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 from playwright.sync_api import Page, expect
 
-from tests.e2e.support import Server, api_case, robot_says, sign_in
+from tests.e2e.support import Server, api_case, draft_when, robot_says, sign_in
 
 FAKE_SPEECH = """
 window.__spoken = [];
@@ -99,8 +99,8 @@ def test_spoken_number_answers_and_out_of_range_is_asked_again(page: Page, serve
 
     hear(page, "I don't know")
     expect(page.locator("h2.question")).not_to_contain_text(label)
-    status, draft = server.api("GET", f"/api/cases/{case_id}/draft", token=server.token("officer"))
-    assert draft["data"]["answers"][following]["confidence"] == "unknown"  # type: ignore[index]
+    data = draft_when(server, case_id, lambda d: following in d.get("answers", {}))
+    assert data["answers"][following]["confidence"] == "unknown"
 
     # Muted, the robot stops talking; the question is still on screen.
     mute = page.get_by_role("button", name="Voice on")
