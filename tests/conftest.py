@@ -65,11 +65,16 @@ def migrated_engine():
 
 @pytest.fixture
 def connection(migrated_engine) -> Iterator:
+    from app.search.service import ENGINE
+
     connection = migrated_engine.connect()
     outer = connection.begin()
     yield connection
     outer.rollback()
     connection.close()
+    # The search engine caches the gallery per process and merges later changes into it by change
+    # counter; a rolled-back test's changes must not stay in that cache for the next test.
+    ENGINE.clear()
 
 
 @pytest.fixture

@@ -13,13 +13,20 @@ PERSONS = "persons"
 VIEWS = "views"
 
 
-def bump(session: Session, name: str) -> None:
+def bump(session: Session, name: str) -> int:
+    """Count one change of dataset ``name``; returns the new counter value.
+
+    The UPDATE locks the counter row until the transaction ends, so concurrent writers are numbered one
+    after another in commit order: a reader that sees counter K sees every change numbered up to K.
+    """
     stamp = secrets.token_hex(16)
     result = session.execute(update(DataVersion).where(DataVersion.name == name)
                              .values(version=DataVersion.version + 1, stamp=stamp))
     if result.rowcount == 0:
         session.add(DataVersion(name=name, version=1, stamp=stamp))
         session.flush()
+        return 1
+    return int(session.scalar(select(DataVersion.version).where(DataVersion.name == name)))
 
 
 def current(session: Session, name: str) -> tuple[int, str]:

@@ -39,6 +39,9 @@ class Person(AttributeColumns, Base):
     updated_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)
     updated_by: Mapped[str] = mapped_column(String(64), default="")
     deleted_at: Mapped[datetime | None] = mapped_column(UTCDateTime, nullable=True, index=True)
+    # The persons change counter of the transaction that last changed the record (versions.bump): the
+    # search gallery reloads only records above the counter it has seen (migration 0002).
+    change_version: Mapped[int] = mapped_column(Integer, default=0, server_default="0", index=True)
 
 
 class PersonVersion(Base):

@@ -56,11 +56,11 @@ def create(session: Session, data: PersonCreate, actor: Actor, *, audit: bool = 
         raise Conflict(f"external_id {data.external_id!r} already exists", {"field": "external_id"})
     now = utcnow()
     person = Person(external_id=data.external_id, notes=data.notes, created_at=now, updated_at=now,
-                    created_by=actor.username, updated_by=actor.username, **data.answers())
+                    created_by=actor.username, updated_by=actor.username,
+                    change_version=versions.bump(session, versions.PERSONS), **data.answers())
     session.add(person)
     session.flush()
     _history(session, person, "create", actor)
-    versions.bump(session, versions.PERSONS)
     if audit:
         record(session, actor, "person.create", object_type="person", object_id=person.id,
                detail={"external_id": person.external_id})
@@ -94,7 +94,7 @@ def update(session: Session, person_id: int, data: PersonUpdate, actor: Actor) -
     person.updated_at = utcnow()
     person.updated_by = actor.username
     _history(session, person, "update", actor, data.reason)
-    versions.bump(session, versions.PERSONS)
+    person.change_version = versions.bump(session, versions.PERSONS)
     record(session, actor, "person.update", object_type="person", object_id=person.id,
            detail={"changes": changes, "reason": data.reason})
     return person
@@ -107,7 +107,7 @@ def delete(session: Session, person_id: int, actor: Actor, reason: str) -> Perso
     person.updated_at = person.deleted_at
     person.updated_by = actor.username
     _history(session, person, "delete", actor, reason)
-    versions.bump(session, versions.PERSONS)
+    person.change_version = versions.bump(session, versions.PERSONS)
     record(session, actor, "person.delete", object_type="person", object_id=person.id,
            detail={"external_id": person.external_id, "reason": reason})
     return person
@@ -122,7 +122,7 @@ def restore(session: Session, person_id: int, actor: Actor, reason: str) -> Pers
     person.updated_at = utcnow()
     person.updated_by = actor.username
     _history(session, person, "restore", actor, reason)
-    versions.bump(session, versions.PERSONS)
+    person.change_version = versions.bump(session, versions.PERSONS)
     record(session, actor, "person.restore", object_type="person", object_id=person.id,
            detail={"reason": reason})
     return person
@@ -186,14 +186,14 @@ def import_csv(session: Session, body: bytes, actor: Actor) -> int:
         raise CsvRejected(f"{len({e['row'] for e in errors})} row(s) have problems; nothing was imported.",
                           errors)
     now = utcnow()
+    change_version = versions.bump(session, versions.PERSONS)
     persons = [Person(external_id=v["external_id"], notes="", created_at=now, updated_at=now,
-                      created_by=actor.username, updated_by=actor.username,
+                      created_by=actor.username, updated_by=actor.username, change_version=change_version,
                       **{key: v[key] for key in vocab.ATTRIBUTE_KEYS}) for v in clean]
     session.add_all(persons)
     session.flush()
     session.add_all([PersonVersion(person_id=p.id, version=1, change="create", data=snapshot(p),
                                    changed_by=actor.username, reason="CSV import") for p in persons])
-    versions.bump(session, versions.PERSONS)
     record(session, actor, "person.import", object_type="person", object_id="",
            detail={"created": len(persons), "bytes": len(body)})
     return len(persons)

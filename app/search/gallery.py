@@ -180,6 +180,17 @@ class Gallery:
         return Gallery(self.ids[indices], self.gender[indices], self.age[indices], self.height[indices],
                        self.codes[indices])
 
+    def replaced(self, changed: np.ndarray, rows: Gallery) -> Gallery:
+        """A new gallery: the persons in ``changed`` dropped, then ``rows`` (their current state, the
+        ones still active) added; rows stay in id order when they were (as ``load_gallery`` reads them)."""
+        keep = ~np.isin(self.ids, changed) if len(changed) else np.ones(len(self), dtype=bool)
+        ids = np.concatenate([self.ids[keep], rows.ids])
+        order = np.argsort(ids, kind="stable")
+        return Gallery(ids[order], np.concatenate([self.gender[keep], rows.gender])[order],
+                       np.concatenate([self.age[keep], rows.age])[order],
+                       np.concatenate([self.height[keep], rows.height])[order],
+                       np.concatenate([self.codes[keep], rows.codes])[order])
+
     @cached_property
     def _id_order(self) -> np.ndarray:
         return np.argsort(self.ids, kind="stable")

@@ -14,11 +14,11 @@ import logging
 import threading
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
-from sqlalchemy import select
+from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
@@ -30,6 +30,8 @@ from app.views.models import TrainingView
 
 log = logging.getLogger("app.search")
 
+# Above this share of the gallery changed since the cached one, it is read in full instead of merged.
+MERGE_LIMIT = 0.2
 DISCLAIMER = ("Possible matches ranked by how well each record fits the witness's description. They are leads "
               "for an investigator to check, not identifications.")
 _GALLERY_COLUMNS = (Person.id, Person.gender, Person.age, Person.height_cm) + tuple(
@@ -49,7 +51,22 @@ def load_gallery(session: Session, batch: int = 50_000) -> Gallery:
             break
         parts.append(rows)
         last = rows[-1][0]
-    rows = [r for part in parts for r in part]
+    return _gallery_of([r for part in parts for r in part])
+
+
+def load_changes(session: Session, since: int, limit: int) -> tuple[np.ndarray, Gallery] | None:
+    """Records changed after persons counter ``since``: (every changed id, the changed ones still active).
+
+    None when more than ``limit`` changed (a full load is then cheaper than merging)."""
+    rows = session.execute(select(*_GALLERY_COLUMNS, Person.deleted_at).where(Person.change_version > since)
+                           .order_by(Person.id).limit(limit + 1)).all()
+    if len(rows) > limit:
+        return None
+    changed = np.fromiter((r[0] for r in rows), dtype=np.int64, count=len(rows))
+    return changed, _gallery_of([r[:-1] for r in rows if r[-1] is None])
+
+
+def _gallery_of(rows: Sequence[Sequence[Any]]) -> Gallery:
     n = len(rows)
     ids = np.fromiter((r[0] for r in rows), dtype=np.int64, count=n)
     gender = np.fromiter((GENDER_CODES.get(r[1], -1) if r[1] else -1 for r in rows), dtype=np.int8, count=n)
@@ -100,18 +117,46 @@ class SearchEngine:
         self._models: dict[str, Model] = {}
         self._model_locks = {name: threading.Lock() for name in METHODS}
         self.trainings: list[Model] = []  # models trained in this process since the last drain (for the log)
+        self.full_loads = 0  # galleries read in full (the rest were merged from changed records)
+
+    def clear(self) -> None:
+        """Forget the cached gallery and models (tests whose database state is rolled back between them)."""
+        with self._gallery_lock:
+            self._gallery, self._gallery_stamp = None, None
+            self._models.clear()
 
     def gallery(self, session: Session) -> tuple[Gallery, tuple[int, str]]:
+        """The gallery as of the persons counter now: merged from the changed records when the counter
+        moved forward (``persons.change_version``), read in full the first time or when much changed."""
         stamp = versions.current(session, versions.PERSONS)
         if self._gallery is not None and self._gallery_stamp == stamp:
             return self._gallery, stamp
         with self._gallery_lock:
             if self._gallery is None or self._gallery_stamp != stamp:
                 started = time.perf_counter()
-                gallery = load_gallery(session)
+                gallery = self._refreshed(session, stamp)
+                how = "merged" if gallery is not None else "loaded"
+                if gallery is None:
+                    gallery = load_gallery(session)
+                    self.full_loads += 1
                 self._gallery, self._gallery_stamp = gallery, stamp
-                log.info("gallery loaded: %d records in %.2f s", len(gallery), time.perf_counter() - started)
+                log.info("gallery %s: %d records in %.3f s", how, len(gallery), time.perf_counter() - started)
         return self._gallery, stamp  # type: ignore[return-value]
+
+    def _refreshed(self, session: Session, stamp: tuple[int, str]) -> Gallery | None:
+        """The cached gallery with the records changed since its counter merged in; None = load in full.
+
+        Every writer in the app sets ``change_version`` (app.persons.service); the count check catches
+        rows written around it (SQL by hand), and then the gallery is read in full."""
+        if self._gallery is None or self._gallery_stamp is None or stamp[0] <= self._gallery_stamp[0]:
+            return None
+        old = self._gallery
+        changes = load_changes(session, self._gallery_stamp[0], max(1_000, int(MERGE_LIMIT * len(old))))
+        if changes is None:
+            return None
+        merged = old.replaced(*changes)
+        active = session.scalar(select(func.count()).select_from(Person).where(Person.deleted_at.is_(None)))
+        return merged if active == len(merged) else None
 
     def model(self, session: Session, name: str) -> Model:
         if name not in METHODS:
@@ -125,6 +170,11 @@ class SearchEngine:
             current = self._models.get(name)
             if current is not None and current.persons_stamp == persons_stamp and current.views_stamp == views_stamp:
                 return current
+            if current is not None and self._still_valid(session, current, persons_stamp, views_stamp):
+                # Only records without training views changed: the model learned nothing from them.
+                current = replace(current, persons_stamp=persons_stamp)
+                self._models[name] = current
+                return current
             started = time.perf_counter()
             method = create_method(name)
             views = load_views(session, gallery) if method.learned else TrainingViews.empty()
@@ -135,6 +185,17 @@ class SearchEngine:
                 self.trainings.append(model)
                 log.info("%s trained on %d views in %.2f s", name, len(views), model.train_seconds)
             return model
+
+    @staticmethod
+    def _still_valid(session: Session, model: Model, persons_stamp: tuple[int, str],
+                     views_stamp: tuple[int, str]) -> bool:
+        """True when the views are unchanged and no record changed since the model's persons counter
+        has a training view: a model learns from the records of viewed persons only (ids, not rows)."""
+        if model.views_stamp != views_stamp or persons_stamp[0] <= model.persons_stamp[0]:
+            return False
+        touched = session.scalar(select(Person.id).join(TrainingView, TrainingView.person_id == Person.id)
+                                 .where(Person.change_version > model.persons_stamp[0]).limit(1))
+        return touched is None
 
     def drain_trainings(self) -> list[Model]:
         done, self.trainings = self.trainings, []
