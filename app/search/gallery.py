@@ -183,6 +183,12 @@ class Gallery:
     def replaced(self, changed: np.ndarray, rows: Gallery) -> Gallery:
         """A new gallery: the persons in ``changed`` dropped, then ``rows`` (their current state, the
         ones still active) added; rows stay in id order when they were (as ``load_gallery`` reads them)."""
+        at = self.index_of(rows.ids)
+        if len(rows) == len(changed) and np.all(at >= 0):  # only updates: same rows, new values
+            columns = [self.gender.copy(), self.age.copy(), self.height.copy(), self.codes.copy(order="F")]
+            for column, new in zip(columns, (rows.gender, rows.age, rows.height, rows.codes), strict=True):
+                column[at] = new
+            return Gallery(self.ids, *columns)
         keep = ~np.isin(self.ids, changed) if len(changed) else np.ones(len(self), dtype=bool)
         ids = np.concatenate([self.ids[keep], rows.ids])
         order = np.argsort(ids, kind="stable")

@@ -58,8 +58,10 @@ def load_changes(session: Session, since: int, limit: int) -> tuple[np.ndarray, 
     """Records changed after persons counter ``since``: (every changed id, the changed ones still active).
 
     None when more than ``limit`` changed (a full load is then cheaper than merging)."""
+    # No ORDER BY: SQLite would then walk the primary key instead of the change_version index.
     rows = session.execute(select(*_GALLERY_COLUMNS, Person.deleted_at).where(Person.change_version > since)
-                           .order_by(Person.id).limit(limit + 1)).all()
+                           .limit(limit + 1)).all()
+    rows.sort(key=lambda r: r[0])
     if len(rows) > limit:
         return None
     changed = np.fromiter((r[0] for r in rows), dtype=np.int64, count=len(rows))
