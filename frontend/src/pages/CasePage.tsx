@@ -2,7 +2,7 @@ import { type FormEvent, useState } from "react";
 import { call, isMissingEndpoint } from "../api";
 import type { StatementOut } from "../client/types.gen";
 import { getCase, getDraft, listCaseSearches, listStatements, updateCase } from "../client/sdk.gen";
-import { createSketch, createSketchFromPhoto, listSketches } from "../pending";
+import { createSketch, createSketchFromPhoto, listSketches } from "../sketches";
 import { Link, navigate } from "../router";
 import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap, useAsync } from "../ui";
 import { dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";

@@ -5,7 +5,7 @@ import { call, isMissingEndpoint } from "../api";
 import type { CaseSearchIn, SearchIn, SearchOut, SearchResult, StatementOut } from "../client/types.gen";
 import { correctStatement, getCase, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
 import { CONFIDENCE_LABELS } from "../dialogue/state";
-import { createSketch, personComposite } from "../pending";
+import { createSketch, personComposite } from "../sketches";
 import { Link, navigate, useLocation } from "../router";
 import { ErrorMessage, Loading, PageTitle, TableWrap, useAsync } from "../ui";
 import { type Attribute, type Choice, choiceOf, choicesFor, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";

@@ -1,7 +1,7 @@
 // A sketch job: progress while the simulated NAO arm draws, then the composite, the drawing, its
 // figures and the recorded 3-D view.
 import { useEffect, useState } from "react";
-import { cancelSketch, getSketch, type SketchOut, sketchFile } from "../pending";
+import { cancelSketch, getSketch, type SketchOut, sketchFile } from "../sketches";
 import { Link } from "../router";
 import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap } from "../ui";
 
@@ -23,7 +23,7 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
     let timer: number | undefined;
     const poll = async () => {
       try {
-        const next = await getSketch(sketchId);
+        const next = await getSketch(Number(sketchId));
         if (!live) return;
         setJob(next);
         setError(null);
