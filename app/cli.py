@@ -53,9 +53,12 @@ def cmd_serve(args: argparse.Namespace) -> None:
             migrate()
         else:
             sys.exit("The database is not at the latest migration: run `python -m app migrate` first.")
+    # httptools and uvloop: uvicorn's C parser and event loop (h11 and asyncio cost a third of a
+    # search's CPU here); uvloop also sets TCP_NODELAY on the sockets of `--workers` processes.
     uvicorn.run("app.main:create_app", factory=True, host=args.host or settings.host,
                 port=args.port or settings.port, proxy_headers=False, log_level="info",
-                workers=args.workers or settings.serve_workers)
+                workers=args.workers or settings.serve_workers, http="httptools", loop="uvloop",
+                access_log=settings.access_log)
 
 
 def cmd_worker(args: argparse.Namespace) -> None:

@@ -35,6 +35,9 @@ class Settings(BaseSettings):
     # (a request may hold its read session while its write session asks for one), so it cannot starve.
     request_threads: int = 16
     serve_workers: int = 1  # uvicorn processes for `serve` (searches are CPU-bound: one per core)
+    # uvicorn's per-request access log line (the audit trail records searches and views either way);
+    # off where a reverse proxy keeps the access log.
+    access_log: bool = True
     db_lock_timeout_ms: int = 10_000  # PostgreSQL: a lock waited on longer becomes a clean 503
 
     # Jobs: the embedded default runs a worker inside `serve`; PostgreSQL deployments run `worker`s.
@@ -43,8 +46,8 @@ class Settings(BaseSettings):
     job_heartbeat_seconds: float = 5.0
     job_stale_seconds: float = 60.0
     job_max_attempts: int = 3
-    huey_url: str = ""
-    retrain_in_background: bool = True  # learned methods retrain on a thread after views change  # empty: SQLite queue next to the database, or the same PostgreSQL database
+    huey_url: str = ""  # empty: SQLite queue next to the database, or the same PostgreSQL database
+    retrain_in_background: bool = True  # learned methods retrain on a thread after views change
 
     # Caps the SQLite file (pages of 4 KiB; 0 = no cap): a full disk made reproducible, and a quota.
     sqlite_max_page_count: int = 0

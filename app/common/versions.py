@@ -33,3 +33,10 @@ def current(session: Session, name: str) -> tuple[int, str]:
     """(counter, stamp) of a dataset; (0, "") before its first change."""
     row = session.execute(select(DataVersion.version, DataVersion.stamp).where(DataVersion.name == name)).first()
     return (row[0], row[1]) if row else (0, "")
+
+
+def current_all(session: Session) -> dict[str, tuple[int, str]]:
+    """Every dataset's (counter, stamp) in one read; (0, "") for one not yet changed."""
+    rows = session.execute(select(DataVersion.name, DataVersion.version, DataVersion.stamp)).all()
+    found = {name: (version, stamp) for name, version, stamp in rows}
+    return {name: found.get(name, (0, "")) for name in (PERSONS, VIEWS)}

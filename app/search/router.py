@@ -62,7 +62,9 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
         raise InvalidInput(str(error)) from None
     ranking = outcome.ranking
     person_ids = [int(outcome.gallery.ids[i]) for i in ranking.indices]
-    rows = {p.id: p for p in reader.scalars(select(Person).where(Person.id.in_(person_ids)))}
+    # Plain rows, not ORM objects: 30 of them per search, read only to be shown.
+    table = Person.__table__
+    rows = {r.id: r for r in reader.execute(select(table).where(table.c.id.in_(person_ids)))}
     photos = persons.photos(reader, person_ids)
     # The methods build explanations from plain Python types (their tests check it): no deep copy here.
     results = [SearchResult(rank=rank, score=float(score), person=to_out(rows[pid], photos[pid]),
@@ -151,8 +153,7 @@ def lineup(body: LineupIn, session: SessionDep, reader: ReadSessionDep, principa
     """Fillers for a fair line-up: persons who fit the witness's description but are not the suspect."""
     from app.search.gallery import encode_description
 
-    model = service.ENGINE.model(reader, body.method)
-    gallery, _ = service.ENGINE.gallery(reader)
+    model, gallery = service.ENGINE.prepared(reader, body.method)
     row = gallery.index_of(np.array([body.suspect_person_id]))[0]
     if row < 0:
         raise NotFound(f"no active person record with id {body.suspect_person_id}")

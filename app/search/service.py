@@ -127,10 +127,11 @@ class SearchEngine:
             self._gallery, self._gallery_stamp = None, None
             self._models.clear()
 
-    def gallery(self, session: Session) -> tuple[Gallery, tuple[int, str]]:
-        """The gallery as of the persons counter now: merged from the changed records when the counter
-        moved forward (``persons.change_version``), read in full the first time or when much changed."""
-        stamp = versions.current(session, versions.PERSONS)
+    def gallery(self, session: Session, stamp: tuple[int, str] | None = None) -> tuple[Gallery, tuple[int, str]]:
+        """The gallery as of the persons counter now (or ``stamp``, just read): merged from the changed
+        records when the counter moved forward (``persons.change_version``), read in full the first time
+        or when much changed."""
+        stamp = stamp or versions.current(session, versions.PERSONS)
         if self._gallery is not None and self._gallery_stamp == stamp:
             return self._gallery, stamp
         with self._gallery_lock:
@@ -161,10 +162,18 @@ class SearchEngine:
         return merged if active == len(merged) else None
 
     def model(self, session: Session, name: str) -> Model:
+        return self.prepared(session, name)[0]
+
+    def prepared(self, session: Session, name: str) -> tuple[Model, Gallery]:
+        """Method ``name``'s model and the gallery, both current (one read of the change counters)."""
         if name not in METHODS:
             raise ValueError(f"unknown method {name!r}; known methods: {', '.join(METHODS)}")
-        gallery, persons_stamp = self.gallery(session)
-        views_stamp = versions.current(session, versions.VIEWS)
+        stamps = versions.current_all(session)
+        gallery, persons_stamp = self.gallery(session, stamps[versions.PERSONS])
+        return self._model(session, name, gallery, persons_stamp, stamps[versions.VIEWS]), gallery
+
+    def _model(self, session: Session, name: str, gallery: Gallery, persons_stamp: tuple[int, str],
+               views_stamp: tuple[int, str]) -> Model:
         current = self._models.get(name)
         if current is not None and current.persons_stamp == persons_stamp and current.views_stamp == views_stamp:
             return current
@@ -236,8 +245,7 @@ class SearchOutcome:
 def run(session: Session, method: str, descriptions: Sequence[dict[str, Any]],
         confidences: Sequence[dict[str, str]] | None, conditions: Sequence[str | None] | None, *, limit: int,
         trusted: Sequence[str] | None, threshold: float | None) -> SearchOutcome:
-    model = ENGINE.model(session, method)
-    gallery, _ = ENGINE.gallery(session)
+    model, gallery = ENGINE.prepared(session, method)
     encoded = [encode_description(d, (confidences or [None] * len(descriptions))[i],
                                   (conditions or [None] * len(descriptions))[i])
                for i, d in enumerate(descriptions)]

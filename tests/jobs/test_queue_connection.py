@@ -36,6 +36,7 @@ def test_a_send_after_the_queue_connection_died_reaches_the_queue(migrated_engin
     from app.jobs.queue import huey
     from app.sketches import service
 
+    huey.storage.close()  # whatever connection earlier tests left (the restart fault test kills them all)
     huey.flush()
     assert service.enqueue(NO_SUCH_JOB) is True
     first = huey.storage.conn.info.backend_pid
