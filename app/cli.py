@@ -7,7 +7,7 @@ import json
 import logging
 import sys
 
-from app.config import ROOT, get_settings
+from app.config import ROOT, configure_logging, get_settings
 
 
 def _alembic_config():  # noqa: ANN202
@@ -124,7 +124,7 @@ def cmd_openapi(_: argparse.Namespace) -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    configure_logging()
     parser = argparse.ArgumentParser(prog="python -m app", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 from functools import lru_cache
 from pathlib import Path
 
@@ -48,6 +49,7 @@ class Settings(BaseSettings):
     job_max_attempts: int = 3
     huey_url: str = ""  # empty: SQLite queue next to the database, or the same PostgreSQL database
     retrain_in_background: bool = True  # learned methods retrain on a thread after views change
+    warm_up: bool = True  # each server process loads the gallery and trains the models as it starts
 
     # Caps the SQLite file (pages of 4 KiB; 0 = no cap): a full disk made reproducible, and a quota.
     sqlite_max_page_count: int = 0
@@ -80,3 +82,12 @@ class Settings(BaseSettings):
 @lru_cache
 def get_settings() -> Settings:
     return Settings()
+
+
+LOG_FORMAT = "%(asctime)s [%(process)d] %(levelname)s %(name)s: %(message)s"
+
+
+def configure_logging() -> None:
+    """The app's log lines (INFO and up) on stderr, once per process: the CLI's, and each process that
+    `serve --workers N` spawns (uvicorn configures only its own loggers there)."""
+    logging.basicConfig(level=logging.INFO, format=LOG_FORMAT)

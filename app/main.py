@@ -18,7 +18,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from app import vocabulary
 from app.auth.deps import Officer
 from app.common.vocabulary_schema import VocabularyOut
-from app.config import get_settings
+from app.config import configure_logging, get_settings
 from app.db import get_engine
 from app.errors import AppError
 
@@ -94,6 +94,7 @@ def _validation_detail(error: RequestValidationError) -> list[dict]:
 
 def create_app() -> FastAPI:
     settings = get_settings()
+    configure_logging()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):  # noqa: ANN202
@@ -104,6 +105,11 @@ def create_app() -> FastAPI:
 
         anyio.to_thread.current_default_thread_limiter().total_tokens = settings.request_threads
         consumer = start_embedded_worker() if settings.embedded_worker else None
+        if settings.warm_up:
+            from app.db import get_read_sessionmaker
+            from app.search.service import ENGINE
+
+            ENGINE.retrain_in_background(get_read_sessionmaker(), every_method=True)
         try:
             yield
         finally:

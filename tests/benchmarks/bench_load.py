@@ -44,6 +44,7 @@ import argparse
 import json
 import math
 import os
+import re
 import resource
 import shutil
 import subprocess
@@ -251,7 +252,7 @@ def run_load(name: str, base: str, token: str, items: list[Item], *, concurrency
         out = workdir / f"{name}.result.json"
         command = [sys.executable, __file__, "--client-process", base, str(spec), token, str(concurrency),
                    str(duration), str(out)]
-    server_before = process_cpu_seconds(server_pid) if server_pid else math.nan
+    server_before = _cpu_of(_process_tree(server_pid)) if server_pid else {}
     database_before = _cpu_of(database_pids()) if database_pids else {}
     machine_before, wall_before = _machine_busy_seconds(), time.perf_counter()
     children_before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -259,7 +260,10 @@ def run_load(name: str, base: str, token: str, items: list[Item], *, concurrency
     children_after = resource.getrusage(resource.RUSAGE_CHILDREN)
     wall = time.perf_counter() - wall_before
     machine = (_machine_busy_seconds() - machine_before) / wall
-    server = (process_cpu_seconds(server_pid) - server_before) / wall if server_pid else math.nan
+    server = math.nan
+    if server_pid:  # the server and its children (`serve --workers N` runs N worker processes)
+        after = _cpu_of(_process_tree(server_pid))
+        server = sum(v - server_before.get(pid, 0.0) for pid, v in after.items()) / wall
     database_cpu = math.nan
     if database_pids:
         after = _cpu_of(database_pids())
@@ -280,6 +284,22 @@ def run_load(name: str, base: str, token: str, items: list[Item], *, concurrency
     return LoadResult(name=name, client=client, concurrency=concurrency, **data, client_cpu_cores=client_cpu,
                       server_cpu_cores=server, database_cpu_cores=database_cpu, machine_busy_cores=machine,
                       by_label=by_label)
+
+
+def _process_tree(root: int) -> list[int]:
+    """``root`` and every process below it, from /proc's parent ids."""
+    parents: dict[int, int] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                parents[int(entry.name)] = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
+            except (FileNotFoundError, ProcessLookupError, IndexError, ValueError):
+                pass
+    tree, frontier = [root], [root]
+    while frontier:
+        frontier = [pid for pid, parent in parents.items() if parent in frontier]
+        tree += frontier
+    return tree
 
 
 def _cpu_of(pids: list[int]) -> dict[int, float]:
@@ -423,6 +443,10 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
                     out: dict[str, Any], log) -> dict[str, Any]:  # noqa: ANN001
     if True:
         server = d.serve()
+        # Each server process warms up as it starts (seed data); what is logged after this mark is
+        # about the imported data.
+        d.wait_for_log("serve.log", "witness_model trained on", timeout=120, required=False)
+        mark = len(d.log("serve.log"))
         population = simulator.simulate_population(config.persons, config.seed)
         started = time.perf_counter()
         d.import_persons(person_records(population))
@@ -432,7 +456,10 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
         out["views"] = d.import_views(views)
         # The import starts a background retraining of every learned method (roughset takes seconds of
         # CPU at this size); measuring while it runs would charge its CPU to the baselines.
-        out["background_training"] = d.wait_for_log("serve.log", "roughset trained on", timeout=300, required=False)
+        deadline = time.monotonic() + 300
+        while "roughset trained on" not in d.log("serve.log")[mark:] and time.monotonic() < deadline:
+            time.sleep(0.2)
+        out["background_training"] = "roughset trained on" in d.log("serve.log")[mark:]
         log(f"[{database}] {config.persons:,} persons imported in {out['import_persons_s']:.1f} s, "
             f"{out['views']:,} training views")
 
@@ -449,6 +476,15 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
                 out[f"first_{method}_ms"] = (time.perf_counter() - started) * 1000
             for body in bodies[:40]:
                 http.post("/api/search", json=body).raise_for_status()
+        # With `--workers N` every process has its own gallery and models: search on fresh connections
+        # (the kernel hands them to any process) until each has trained on the imported views.
+        deadline = time.monotonic() + 300
+        while len(set(re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on",
+                                 d.log("serve.log")[mark:]))) < config.serve_workers:
+            if time.monotonic() > deadline:
+                raise RuntimeError("not every server process warmed up:\n" + d.log("serve.log")[-3000:])
+            with httpx.Client(base_url=d.base, headers={"Authorization": officer}, timeout=300) as fresh:
+                fresh.post("/api/search", json={**bodies[1], "method": "witness_model"}).raise_for_status()
         log(f"[{database}] warm-up: first query {out['first_query_ms']:.0f} ms, first witness_model "
             f"{out['first_witness_model_ms']:.0f} ms")
 
