@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from fastapi import APIRouter
+from fastapi import APIRouter, Response
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
@@ -51,6 +51,13 @@ def _json(value: Any) -> Any:
     return value
 
 
+def _answer(*args: Any, **kwargs: Any) -> Response:
+    """The search's answer serialised here, on the request's thread: FastAPI would validate the
+    SearchOut again on another thread hop and serialise it on the event loop (response_model still
+    documents it)."""
+    return Response(_execute(*args, **kwargs).model_dump_json(), media_type="application/json")
+
+
 def _execute(session: Session, reader: Session, principal: Principal, *, method: str,
              descriptions: list[dict[str, Any]], confidences: list[dict[str, str]] | None,
              conditions: list[str | None] | None, limit: int, trusted: list[str] | None,
@@ -67,8 +74,9 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
     rows = {r.id: r for r in reader.execute(select(table).where(table.c.id.in_(person_ids)))}
     photos = persons.photos(reader, person_ids)
     # The methods build explanations from plain Python types (their tests check it): no deep copy here.
-    results = [SearchResult(rank=rank, score=float(score), person=to_out(rows[pid], photos[pid]),
-                            explanation=explanation)
+    # model_construct: every part is already validated (PersonOut by to_out, plain JSON explanations).
+    results = [SearchResult.model_construct(rank=rank, score=float(score), person=to_out(rows[pid], photos[pid]),
+                                            explanation=explanation)
                for rank, (pid, score, explanation) in enumerate(zip(person_ids, ranking.scores,
                                                                     ranking.explanations, strict=True), start=1)
                if pid in rows]
@@ -103,12 +111,12 @@ def list_methods(_: Officer) -> list[SearchMethodOut]:
 
 
 @router.post("/search", response_model=SearchOut, operation_id="search", responses=responses(404))
-def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, principal: Officer) -> SearchOut:
+def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, principal: Officer) -> Response:
     """Possible matches for one description, or several witnesses' descriptions fused into one ranking."""
     if body.case_id is not None:
         cases.get_case(reader, body.case_id, principal)
     descriptions = [d.answers() for d in body.all_descriptions()]
-    return _execute(session, reader, principal, method=body.method, descriptions=descriptions,
+    return _answer(session, reader, principal, method=body.method, descriptions=descriptions,
                     confidences=body.all_confidences(), conditions=[body.condition] * len(descriptions),
                     limit=body.limit, trusted=body.trusted, threshold=body.threshold, case_id=body.case_id,
                     statement_ids=[])
@@ -117,7 +125,7 @@ def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, principa
 @router.post("/cases/{case_id}/search", response_model=SearchOut, operation_id="search_case",
              responses=responses(404))
 def search_case(case_id: PathId, body: CaseSearchIn, session: SessionDep, reader: ReadSessionDep,
-                principal: Officer) -> SearchOut:
+                principal: Officer) -> Response:
     """Searches with a case's statements (every current one, or those named), fused into one ranking.
 
     ``overrides`` changes answers for this search only: the thesis's refinement loop, without
@@ -134,7 +142,7 @@ def search_case(case_id: PathId, body: CaseSearchIn, session: SessionDep, reader
         raise InvalidInput("this case has no statements yet: take a statement first", {"field": "statement_ids"})
     descriptions = [{**s.answers, **(body.overrides or {})} for s in statements]
     confidences = [s.confidences or {} for s in statements] if body.use_confidences else None
-    return _execute(session, reader, principal, method=body.method, descriptions=descriptions,
+    return _answer(session, reader, principal, method=body.method, descriptions=descriptions,
                     confidences=confidences, conditions=[s.viewing_condition for s in statements],
                     limit=body.limit, trusted=body.trusted, threshold=body.threshold, case_id=case_id,
                     statement_ids=[s.id for s in statements])
