@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import secrets
+from typing import Any
 from datetime import timedelta
 
 from argon2 import PasswordHasher
@@ -113,11 +114,14 @@ def login(session: Session, username: str, password: str, client_ip: str, user_a
     return token, user
 
 
-def authenticate(session: Session, token: str) -> tuple[User, AuthToken, bool]:
-    """(user, session row, whether last_used_at is due a refresh); raises Unauthorized. Reads only."""
+def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
+    """(user row, session row, whether last_used_at is due a refresh); raises Unauthorized. Reads only.
+
+    Both are read-only rows with the columns of User and AuthToken as attributes."""
     settings = get_settings()
     now = utcnow()
-    row = session.scalar(select(AuthToken).where(AuthToken.token_hash == token_digest(token)))
+    # Plain rows (every request authenticates: ORM objects cost more than the two indexed reads).
+    row = session.execute(select(AuthToken.__table__).where(AuthToken.token_hash == token_digest(token))).first()
     if row is None or row.revoked_at is not None:
         raise Unauthorized("This session is not valid (logged out or never issued). Log in again.")
     if row.expires_at <= now:
@@ -125,7 +129,7 @@ def authenticate(session: Session, token: str) -> tuple[User, AuthToken, bool]:
     if row.last_used_at + timedelta(minutes=settings.token_idle_minutes) <= now:
         raise Unauthorized(f"This session was idle for more than {settings.token_idle_minutes} minutes. "
                            "Log in again.")
-    user = session.get(User, row.user_id)
+    user = session.execute(select(User.__table__).where(User.id == row.user_id)).first()
     if user is None or not user.is_active:
         raise Unauthorized("This account is disabled; ask an administrator.")
     return user, row, now - row.last_used_at >= _TOUCH_EVERY
