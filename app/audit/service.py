@@ -10,10 +10,11 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import dataclass
+from types import SimpleNamespace
 from datetime import datetime
 from typing import Any
 
-from sqlalchemy import select, text
+from sqlalchemy import insert, select, text
 from sqlalchemy.orm import Session
 
 from app.audit.models import AuditEvent
@@ -31,7 +32,7 @@ class Actor:
     client_ip: str = ""
 
 
-def _canonical(event: AuditEvent) -> bytes:
+def _canonical(event: AuditEvent | SimpleNamespace) -> bytes:
     payload = {
         "at": event.at.isoformat(timespec="microseconds"),
         "user_id": event.user_id,
@@ -47,7 +48,7 @@ def _canonical(event: AuditEvent) -> bytes:
     return json.dumps(payload, sort_keys=True, separators=(",", ":"), default=str).encode()
 
 
-def compute_hash(event: AuditEvent) -> str:
+def compute_hash(event: AuditEvent | SimpleNamespace) -> str:
     return hashlib.sha256(_canonical(event)).hexdigest()
 
 
@@ -60,13 +61,17 @@ def record(
     object_id: str | int = "",
     outcome: str = "ok",
     detail: dict[str, Any] | None = None,
-) -> AuditEvent:
+) -> None:
+    """Appends one event to the chain, in the session's transaction (a plain INSERT, written at once).
+
+    What the session holds pending is flushed first, as it was when events were ORM objects: callers
+    rely on it (a login's new session row, for one), and the event comes after what it records."""
+    session.flush()
     if session.get_bind().dialect.name == "postgresql":
         session.execute(text("SELECT pg_advisory_xact_lock(:key)"), {"key": _CHAIN_LOCK})
     prev = session.scalar(select(AuditEvent.hash).order_by(AuditEvent.id.desc()).limit(1))
-    at = utcnow()
-    event = AuditEvent(
-        at=at,
+    event = SimpleNamespace(
+        at=utcnow(),
         user_id=actor.user_id if actor else None,
         username=actor.username if actor else "",
         action=action,
@@ -77,10 +82,8 @@ def record(
         detail=json.loads(json.dumps(detail or {}, default=str)),
         prev_hash=prev or GENESIS,
     )
-    event.hash = compute_hash(event)
-    session.add(event)
-    session.flush()
-    return event
+    event.hash = compute_hash(event)  # type: ignore[arg-type]
+    session.execute(insert(AuditEvent.__table__).values(**vars(event)))
 
 
 @dataclass

@@ -175,6 +175,22 @@ class Gallery:
             out[key] = code if code > 0 else None
         return out
 
+    def records(self, rows: Sequence[int] | np.ndarray) -> list[dict[str, object]]:
+        """``record`` of each of ``rows``, read column by column (for a page of results)."""
+        rows = np.asarray(rows, dtype=np.int64)
+        gender, age = self.gender[rows].tolist(), self.age[rows].tolist()
+        height = self.height[rows]
+        heights = [round(float(h), 2) if np.isfinite(h) else None for h in height]
+        codes = self.codes[rows].tolist()
+        out = []
+        for i in range(len(rows)):
+            record: dict[str, object] = {"gender": GENDER_LABELS[gender[i]] if gender[i] >= 0 else None,
+                                         "age": age[i] if age[i] >= 0 else None, "height_cm": heights[i]}
+            for j, key in enumerate(FACIAL_KEYS):
+                record[key] = codes[i][j] if codes[i][j] > 0 else None
+            out.append(record)
+        return out
+
     def subset(self, indices: np.ndarray) -> Gallery:
         indices = np.asarray(indices)
         return Gallery(self.ids[indices], self.gender[indices], self.age[indices], self.height[indices],

@@ -66,3 +66,12 @@ def test_training_views_from_descriptions(make_record):
     assert views.age.tolist() == [30, -1, 30]
     assert views.confidence[0, vocab.ATTRIBUTE_KEYS.index("age")] == CONFIDENCE_SURE
     assert views.description(1).age == -1
+
+
+def test_records_of_many_rows_equal_each_record(make_record):
+    records = [make_record(), make_record(gender=None, age=None, height_cm=None, nose=None),
+               make_record(gender="M", age=61, height_cm=180.456, special_mark=13)]
+    gallery = Gallery.from_records(records)
+    rows = [2, 0, 1, 2]
+    assert gallery.records(rows) == [gallery.record(r) for r in rows]
+    assert gallery.records(rows)[0]["height_cm"] == 180.46 and gallery.records([1])[0]["age"] is None

@@ -159,8 +159,9 @@ class QueryMethod(Method):
         keys = [rows, approx if self.approximation_order else np.zeros(len(rows)), -passed, -score[pool]]
         order = np.lexsort(tuple(keys))[:limit]
         top = rows[order]
-        explanations = [self._explain(gallery, int(row), descriptions, left_outs, float(approx[pos]))
-                        for row, pos in zip(top, order)]
+        answers = [{key: d.answer(key) for key in ATTRIBUTE_KEYS} for d in descriptions]
+        explanations = [self._explain(record, answers, left_outs, float(approx[pos]))
+                        for record, pos in zip(gallery.records(top), order)]
         if len(descriptions) == 1:
             search_space = dict(per_witness[0])
         else:
@@ -192,9 +193,9 @@ class QueryMethod(Method):
                 out += np.where(np.isfinite(h), np.abs(h - d.height) / HEIGHT_INTERVAL, 1.0)  # eqs. 3.6, 3.8
         return out
 
-    def _explain(self, gallery: Gallery, row: int, descriptions: list[EncodedDescription],
+    def _explain(self, record: dict[str, object], answers: list[dict[str, object]],
                  left_outs: list[dict[str, str]], approximation: float) -> dict[str, Any]:
-        witnesses = [self._explain_one(gallery, row, d, left_out) for d, left_out in zip(descriptions, left_outs)]
+        witnesses = [self._explain_one(record, a, left_out) for a, left_out in zip(answers, left_outs)]
         if len(witnesses) == 1:
             out = witnesses[0]
         else:
@@ -206,8 +207,8 @@ class QueryMethod(Method):
         return out
 
     @staticmethod
-    def _explain_one(gallery: Gallery, row: int, d: EncodedDescription, left_out: dict[str, str]) -> dict[str, Any]:
-        record = gallery.record(row)
+    def _explain_one(record: dict[str, object], answer: dict[str, object], left_out: dict[str, str]) -> dict[str, Any]:
+        """One witness against one record (``record`` and ``answer`` in vocabulary form, None = unknown)."""
         agreed, disagreed, compared = [], [], []
         not_compared: dict[str, str] = {}
         for key in FACIAL_KEYS:
@@ -217,7 +218,7 @@ class QueryMethod(Method):
                 not_compared[key] = "unknown in the record"
             else:
                 compared.append(key)
-                (agreed if record[key] == d.answer(key) else disagreed).append(key)
+                (agreed if record[key] == answer[key] else disagreed).append(key)
         share = 1.0 / len(compared) if compared else 0.0
         filters: dict[str, Any] = {}
         for key, window in (("gender", None), ("age", AGE_WINDOW), ("height_cm", HEIGHT_WINDOW)):
@@ -226,9 +227,9 @@ class QueryMethod(Method):
             elif record[key] is None:
                 filters[key] = {"applied": True, "passed": True, "reason": "unknown in the record"}
             elif key == "gender":
-                filters[key] = {"applied": True, "passed": record[key] == d.answer(key)}
+                filters[key] = {"applied": True, "passed": record[key] == answer[key]}
             else:
-                diff = abs(float(record[key]) - float(d.answer(key)))  # type: ignore[arg-type]
+                diff = abs(float(record[key]) - float(answer[key]))  # type: ignore[arg-type]
                 filters[key] = {"applied": True, "passed": diff <= window + _HEIGHT_EPS, "difference": round(diff, 2),
                                 "window": window,
                                 "approximation": round(diff / (AGE_INTERVAL if key == "age" else HEIGHT_INTERVAL), 4)}
