@@ -12,7 +12,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 from sqlalchemy import text
-from sqlalchemy.exc import DBAPIError, OperationalError, TimeoutError as PoolTimeout
+from sqlalchemy.exc import DBAPIError, OperationalError
+from sqlalchemy.exc import TimeoutError as PoolTimeout
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app import vocabulary
@@ -40,21 +41,34 @@ COMMON_HEADERS = ((b"x-content-type-options", b"nosniff"), (b"referrer-policy", 
                   (b"cross-origin-opener-policy", b"same-origin"))
 
 
-def security_headers_for(path: str) -> list[tuple[bytes, bytes]]:
-    """Which headers every answer gets, by path: API answers are never cached nor framed; the console may
+_OVERRIDDEN = (b"cache-control", b"content-security-policy", b"x-frame-options")
+
+
+def _header_set(*pairs: tuple[str, str]) -> tuple[tuple[tuple[bytes, bytes], ...], frozenset[bytes]]:
+    """(headers to add, the ones among them that replace what the endpoint set), built once."""
+    headers = tuple((name.encode(), value.encode()) for name, value in pairs)
+    return headers, frozenset(name for name, _ in headers if name in _OVERRIDDEN)
+
+
+def _api_headers(csp: str, frames: str):  # noqa: ANN202
+    return _header_set(("cache-control", "no-store"), ("content-security-policy", csp), ("x-frame-options", frames))
+
+
+_SCENE_HEADERS = _api_headers(SCENE_CSP, "SAMEORIGIN")
+_SVG_HEADERS = _api_headers(SVG_CSP, "SAMEORIGIN")
+_API_HEADERS = _api_headers(API_CSP, "DENY")
+_DOCS_HEADERS = _header_set(("x-frame-options", "DENY"))
+_CONSOLE_HEADERS = _header_set(("content-security-policy", CONSOLE_CSP), ("x-frame-options", "SAMEORIGIN"))
+
+
+def security_headers_for(path: str) -> tuple[tuple[tuple[bytes, bytes], ...], frozenset[bytes]]:
+    """Which headers an answer gets, by path: API answers are never cached nor framed; the console may
     frame only itself (the recorded 3-D view); pictures and scene pages carry their own CSP."""
     if path.startswith("/api/"):
         if path.endswith("/scene.html"):
-            csp, frames = SCENE_CSP, "SAMEORIGIN"
-        elif path.endswith(".svg"):
-            csp, frames = SVG_CSP, "SAMEORIGIN"
-        else:
-            csp, frames = API_CSP, "DENY"
-        return [(b"cache-control", b"no-store"), (b"content-security-policy", csp.encode()),
-                (b"x-frame-options", frames.encode())]
-    if path.startswith("/docs"):
-        return [(b"x-frame-options", b"DENY")]
-    return [(b"content-security-policy", CONSOLE_CSP.encode()), (b"x-frame-options", b"SAMEORIGIN")]
+            return _SCENE_HEADERS
+        return _SVG_HEADERS if path.endswith(".svg") else _API_HEADERS
+    return _DOCS_HEADERS if path.startswith("/docs") else _CONSOLE_HEADERS
 
 
 class SecurityHeaders:
@@ -67,16 +81,14 @@ class SecurityHeaders:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        extra = security_headers_for(scope.get("path", ""))
+        extra, overriding = security_headers_for(scope.get("path", ""))
 
         async def with_headers(message) -> None:  # noqa: ANN001
             if message["type"] == "http.response.start":
-                headers = list(message.get("headers", []))
+                headers = [(n, v) for n, v in message.get("headers", []) if n.lower() not in overriding]
                 names = {name.lower() for name, _ in headers}
-                overriding = {name for name, _ in extra if name in (b"cache-control", b"content-security-policy",
-                                                                     b"x-frame-options")}
-                headers = [(n, v) for n, v in headers if n.lower() not in overriding]
-                headers += [(n, v) for n, v in COMMON_HEADERS if n not in names] + extra
+                headers += [(n, v) for n, v in COMMON_HEADERS if n not in names]
+                headers += extra
                 message = {**message, "headers": headers}
             await send(message)
 
@@ -98,18 +110,19 @@ def create_app() -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):  # noqa: ANN202
-        from app.jobs.runner import start_embedded_worker, stop_embedded_worker
-
         # Bound the request threads so the database pool (2 per thread) can never be exhausted.
         import anyio.to_thread
+
+        from app.jobs.runner import start_embedded_worker, stop_embedded_worker
 
         anyio.to_thread.current_default_thread_limiter().total_tokens = settings.request_threads
         consumer = start_embedded_worker() if settings.embedded_worker else None
         if settings.warm_up:
             from app.db import get_read_sessionmaker
+            from app.search.methods import METHODS
             from app.search.service import ENGINE
 
-            ENGINE.retrain_in_background(get_read_sessionmaker(), every_method=True)
+            ENGINE.prepare_in_background(get_read_sessionmaker(), list(METHODS))
         try:
             yield
         finally:

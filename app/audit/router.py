@@ -6,9 +6,9 @@ from typing import Any
 from fastapi import APIRouter, Query
 from pydantic import BaseModel, ConfigDict
 
-from app.common.types import MAX_ID
 from app.audit.service import query_events, verify_chain
 from app.auth.deps import Admin
+from app.common.types import MAX_ID
 from app.db import SessionDep
 from app.errors import responses
 

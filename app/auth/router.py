@@ -6,11 +6,11 @@ from fastapi import APIRouter, Depends, Request, Response
 from fastapi.security import OAuth2PasswordRequestForm
 from sqlalchemy import select
 
-from app.common.types import PathId
 from app.auth import service
 from app.auth.deps import Admin, CurrentPrincipal, client_ip
 from app.auth.models import User
 from app.auth.schemas import LoginIn, SessionOut, TokenOut, UserCreate, UserOut, UserUpdate
+from app.common.types import PathId
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import NotFound, responses

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import hashlib
 import secrets
-from typing import Any
 from datetime import timedelta
+from typing import Any
 
 from argon2 import PasswordHasher
 from argon2.exceptions import InvalidHashError, VerificationError

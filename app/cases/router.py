@@ -4,7 +4,6 @@ from typing import Literal
 
 from fastapi import APIRouter, Response
 
-from app.common.types import PathId
 from app.audit.service import record
 from app.auth.deps import Officer
 from app.cases import service
@@ -18,6 +17,7 @@ from app.cases.schemas import (
     StatementCreate,
     StatementOut,
 )
+from app.common.types import PathId
 from app.db import SessionDep
 from app.errors import responses
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi import Request
 
 from app.auth.deps import Analyst
-
+from app.config import get_settings
 from app.errors import PayloadTooLarge, UnsupportedMediaType
 
 CSV_TYPES = ("text/csv", "application/csv")
@@ -40,6 +40,4 @@ async def analyst_csv_body(request: Request, _: Analyst) -> bytes:
     in the thread pool. Endpoints that touch the database must never be ``async def``: a blocking call
     on the loop stalls every request, and can deadlock against a commit that needs the loop.
     The role is checked first: nobody uploads 20 MB before being known to be allowed to."""
-    from app.config import get_settings
-
     return await read_csv(request, get_settings().max_csv_bytes)

@@ -27,11 +27,9 @@ def sniff(data: bytes) -> ImageInfo:
         images.check_complete(data, header)
     except images.ImageTooLargeError as error:
         raise PayloadTooLarge(f"photo: {error}", {"field": "photo"}) from None
-    except images.NotAnImageError as error:
-        if "expected" in str(error) or not data:
-            raise UnsupportedMediaType("photo: this file is not a JPEG, PNG or WebP image.",
-                                       {"field": "photo"}) from None
-        raise InvalidInput(f"photo: {error}", {"field": "photo"}) from None
+    except images.UnknownFormatError:
+        raise UnsupportedMediaType("photo: this file is not a JPEG, PNG or WebP image.",
+                                   {"field": "photo"}) from None
     except images.PhotoError as error:
         raise InvalidInput(f"photo: {error}", {"field": "photo"}) from None
     if header.format not in SERVABLE:

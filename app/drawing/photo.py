@@ -48,6 +48,10 @@ class NotAnImageError(PhotoError):
     code = "not_an_image"
 
 
+class UnknownFormatError(NotAnImageError):
+    """Empty, or no image format this service reads (not a damaged image of a known format)."""
+
+
 class ImageTooLargeError(PhotoError):
     code = "image_too_large"
 
@@ -138,7 +142,7 @@ def _tiff_size(data: bytes) -> tuple[int, int] | None:
 def read_header(data: bytes) -> ImageHeader:
     """Format and dimensions from the first bytes, without decoding pixels. Raises PhotoError."""
     if not data:
-        raise NotAnImageError("not an image: the upload is empty")
+        raise UnknownFormatError("not an image: the upload is empty")
     if len(data) > MAX_BYTES:
         raise ImageTooLargeError(f"image too large ({len(data) / 1e6:.1f} MB, "
                                  f"limit {MAX_BYTES // (1024 * 1024)} MB)")
@@ -162,7 +166,7 @@ def read_header(data: bytes) -> ImageHeader:
     elif data[:4] in (b"II*\x00", b"MM\x00*"):
         fmt, size = "tiff", _tiff_size(data)
     else:
-        raise NotAnImageError("not an image: expected a JPEG, PNG, GIF, BMP, WebP or TIFF photograph")
+        raise UnknownFormatError("not an image: expected a JPEG, PNG, GIF, BMP, WebP or TIFF photograph")
     if size is None:
         raise NotAnImageError(f"not an image: the {fmt.upper()} header is damaged (no image dimensions)")
     width, height = int(size[0]), int(size[1])

@@ -5,10 +5,10 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, Depends, File, Query, Response, UploadFile
 from fastapi.responses import StreamingResponse
 
-from app.common.types import MAX_ID, PathId
 from app.audit.service import record
 from app.auth.deps import Analyst, Officer
 from app.common.bodies import CSV_BODY, analyst_csv_body
+from app.common.types import MAX_ID, PathId
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import InvalidInput, NotFound, responses

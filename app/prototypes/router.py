@@ -8,10 +8,10 @@ from fastapi import APIRouter, Response
 from pydantic import BaseModel
 
 from app import vocabulary as vocab
-from app.common.types import PathId
 from app.audit.service import record
 from app.auth.deps import Officer
 from app.common.attributes import Description
+from app.common.types import PathId
 from app.db import SessionDep
 from app.drawing.composite import composite_svg
 from app.drawing.prototypes import DEFAULT_CODES, prototype_svg

@@ -10,10 +10,10 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
-from app.common.types import PathId
 from app.audit.service import record
 from app.auth.deps import Officer, Principal
 from app.cases import service as cases
+from app.common.types import PathId
 from app.db import ReadSessionDep, SessionDep
 from app.errors import InvalidInput, NotFound, responses
 from app.persons import repository as persons
@@ -26,8 +26,8 @@ from app.search.schemas import (
     CaseSearchIn,
     LineupIn,
     LineupOut,
-    SearchMethodOut,
     SearchIn,
+    SearchMethodOut,
     SearchOut,
     SearchResult,
     SearchRunOut,
@@ -51,17 +51,10 @@ def _json(value: Any) -> Any:
     return value
 
 
-def _answer(*args: Any, **kwargs: Any) -> Response:
-    """The search's answer serialised here, on the request's thread: FastAPI would validate the
-    SearchOut again on another thread hop and serialise it on the event loop (response_model still
-    documents it)."""
-    return Response(_execute(*args, **kwargs).model_dump_json(), media_type="application/json")
-
-
 def _execute(session: Session, reader: Session, principal: Principal, *, method: str,
              descriptions: list[dict[str, Any]], confidences: list[dict[str, str]] | None,
              conditions: list[str | None] | None, limit: int, trusted: list[str] | None,
-             threshold: float | None, case_id: int | None, statement_ids: list[int]) -> SearchOut:
+             threshold: float | None, case_id: int | None, statement_ids: list[int]) -> Response:
     try:
         outcome = service.run(reader, method, descriptions, confidences, conditions, limit=limit, trusted=trusted,
                               threshold=threshold)
@@ -100,8 +93,11 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
     # The writes come last and commit here, so the write lock (SQLite) / audit-chain lock (PostgreSQL)
     # covers two inserts and a commit, not the building and serialising of the answer.
     session.commit()
-    return SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=run.id, results=results,
-                     stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
+    out = SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=run.id, results=results,
+                    stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
+    # Serialised here, on the request's thread: returned as a model, FastAPI would validate it again on
+    # another thread hop and serialise it on the event loop (response_model still documents it).
+    return Response(out.model_dump_json(), media_type="application/json")
 
 
 @router.get("/search/methods", response_model=list[SearchMethodOut], operation_id="list_search_methods",
@@ -116,7 +112,7 @@ def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, principa
     if body.case_id is not None:
         cases.get_case(reader, body.case_id, principal)
     descriptions = [d.answers() for d in body.all_descriptions()]
-    return _answer(session, reader, principal, method=body.method, descriptions=descriptions,
+    return _execute(session, reader, principal, method=body.method, descriptions=descriptions,
                     confidences=body.all_confidences(), conditions=[body.condition] * len(descriptions),
                     limit=body.limit, trusted=body.trusted, threshold=body.threshold, case_id=body.case_id,
                     statement_ids=[])
@@ -142,7 +138,7 @@ def search_case(case_id: PathId, body: CaseSearchIn, session: SessionDep, reader
         raise InvalidInput("this case has no statements yet: take a statement first", {"field": "statement_ids"})
     descriptions = [{**s.answers, **(body.overrides or {})} for s in statements]
     confidences = [s.confidences or {} for s in statements] if body.use_confidences else None
-    return _answer(session, reader, principal, method=body.method, descriptions=descriptions,
+    return _execute(session, reader, principal, method=body.method, descriptions=descriptions,
                     confidences=confidences, conditions=[s.viewing_condition for s in statements],
                     limit=body.limit, trusted=body.trusted, threshold=body.threshold, case_id=case_id,
                     statement_ids=[s.id for s in statements])

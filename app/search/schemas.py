@@ -3,11 +3,11 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
-from app.common.types import RefId
 from pydantic import BaseModel, Field, field_validator, model_validator
 
 from app import vocabulary as vocab
 from app.common.attributes import Condition, Confidences, Description, check_confidences
+from app.common.types import RefId
 from app.persons.schemas import PersonOut
 from app.search.methods import METHODS
 

@@ -212,26 +212,30 @@ class SearchEngine:
         done, self.trainings = self.trainings, []
         return done
 
-    def retrain_in_background(self, session_factory, *, every_method: bool = False) -> threading.Thread:  # noqa: ANN001
-        """On a thread with its own read session: train every learned method (after a views change), or
-        with ``every_method`` load the gallery and prepare every method (at server start, so the first
-        searches of each server process do not wait for a gallery read and a training)."""
+    def prepare_in_background(self, session_factory, names: Sequence[str]) -> threading.Thread:  # noqa: ANN001
+        """Gallery and models of methods ``names`` made current on a thread with its own read session:
+        the learned ones after a views change, every one as a server process starts (so its first
+        searches do not wait for a gallery read and a training)."""
 
         def work() -> None:
             session = session_factory()
             try:
-                for name, factory in METHODS.items():
-                    if every_method or getattr(factory, "learned", False):
-                        self.model(session, name)
-                        session.rollback()  # a fresh snapshot for the next one; nothing is held meanwhile
+                for name in names:
+                    self.model(session, name)
+                    session.rollback()  # a fresh snapshot for the next one; nothing is held meanwhile
             except Exception:  # noqa: BLE001 - a search will retry the training and report any error
-                log.exception("background %s failed", "warm-up" if every_method else "retraining")
+                log.exception("background preparation of %s failed", ", ".join(names))
             finally:
                 session.close()
 
-        thread = threading.Thread(target=work, name="warm-up" if every_method else "retrain", daemon=True)
+        thread = threading.Thread(target=work, name="prepare-search", daemon=True)
         thread.start()
         return thread
+
+    def retrain_in_background(self, session_factory) -> threading.Thread:  # noqa: ANN001
+        """After a views change: every learned method retrained off the request."""
+        return self.prepare_in_background(session_factory, [name for name, factory in METHODS.items()
+                                                            if getattr(factory, "learned", False)])
 
 
 ENGINE = SearchEngine()

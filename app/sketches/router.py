@@ -11,10 +11,10 @@ from pydantic import ValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.formparsers import MultiPartException
 
-from app.common.types import MAX_ID, PathId, QueryId
 from app.auth.deps import Officer
 from app.cases import service as cases
 from app.common.bodies import read_limited
+from app.common.types import MAX_ID, PathId, QueryId
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import InvalidInput, PayloadTooLarge, UnsupportedMediaType, responses

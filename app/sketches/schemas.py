@@ -3,10 +3,10 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
-from app.common.types import RefId
 from pydantic import BaseModel, Field
 
 from app.common.attributes import Description
+from app.common.types import RefId
 
 Status = Literal["queued", "running", "done", "failed", "cancelled"]
 

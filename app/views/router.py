@@ -4,10 +4,10 @@ from typing import Annotated
 
 from fastapi import APIRouter, BackgroundTasks, Depends, Query, Response
 
-from app.common.types import MAX_ID, PathId
 from app.auth.deps import Analyst
 from app.common.attributes import Condition
 from app.common.bodies import CSV_BODY, analyst_csv_body
+from app.common.types import MAX_ID, PathId
 from app.config import get_settings
 from app.db import SessionDep
 from app.errors import responses
