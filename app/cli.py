@@ -165,7 +165,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--test-views", type=int, default=2)
     p.add_argument("--seed", type=int, default=2024)
     p.add_argument("--methods", nargs="*")
-    p.add_argument("--simulator", default="calibrated", choices=["calibrated", "first_principles"],
+    p.add_argument("--simulator", default="calibrated", choices=["calibrated", "calibrated_v1", "first_principles"],
                    help="witness simulator preset (see app/simulator.py)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_evaluate)

@@ -9,48 +9,59 @@ params="calibrated" | "first_principles")``, and every view of a population uses
 
 - ``first_principles`` ("harsh"): every parameter documented below, chosen with the reason next to it
   before any method was measured on it, and never changed since.
-- ``calibrated``, the default: the same model with two knobs per condition (``CalibrationKnobs``)
-  fitted so that the thesis's OWN methods reproduce the thesis's OWN figures on its real witnesses
-  (``app.simulator_calibration``). The first-principles witnesses are far noisier than the thesis's:
-  on them the thesis's rough-set method reaches top-10 70 % viewed / 40 % forensic against the 92.29 /
-  89.36 % it reports, and the query's +-5 year / +-5 cm filter loses 61 / 71 % of the true persons
-  against 2.33 / 8.42 %.
+- ``calibrated``, the default: the same model with knobs (``CalibrationKnobs``) fitted so that the
+  thesis's OWN methods reproduce the thesis's OWN figures on its real witnesses
+  (``app.simulator_calibration``): two per condition for the witnesses' errors, and one for the
+  population's perception (how often the expert's label is not what lay witnesses see). The
+  first-principles witnesses are far noisier than the thesis's: on them the thesis's rough-set method
+  reaches top-10 70 % viewed / 40 % forensic against the 92.29 / 89.36 % it reports, and the query's
+  +-5 year / +-5 cm filter loses 61 / 71 % of the true persons against 2.33 / 8.42 %.
+- ``calibrated_v1``: the first calibration (three figures, the perception following ``categorical``),
+  kept for comparison; on it the labels agree with what witnesses see far more than the thesis's
+  query figures allow, and the query ranks better than rough sets.
 
 Calibrated preset. ``categorical`` multiplies every categorical error probability of a condition
 (P(facial answer wrong) = k (1 - min(accuracy x skill, 0.98)); gender errors), ``interval`` every age
 and height error magnitude (noise and witness-bias SDs, regression to the middle, gross-error rate);
-the viewed knobs also scale the population's perception (shift probabilities, perceived age/height
-offset SDs). Unchanged: marginals, error shapes (similar categories, prototype pull, tone steps),
-don't-know rates, confidences, rounding habits. Targets: the results texts of sections 3.3.3.3 /
-3.3.3.4 (roughset top-1 / top-10, query false negatives; the conclusion's 92.67 / 73.83 and 2.3 / 3.8
-come without counts). Fit: interval by bisection on the query FN, categorical by minimum chi-square
-over the three figures (the thesis's binomial errors on 480 / 1200 views plus ours), on 300 persons x
-(5 training + 2 test) views; rough sets on calibration seeds 7001, 7011, ..., 7051 (3,600 test
-views), the FN on 24 seeds 7001-7231 (50,400 views); none is an evaluation seed and no other method
-was run. Produced by ``python -m app.simulator_calibration`` (2-4 min wall here, 2 CPU min):
+the viewed ``interval`` also scales the perceived age/height offset SDs, and the viewed ``perception``
+the facial shift probabilities (0.25 x knob, special mark 0.10 x knob, capped at 1). Unchanged:
+marginals, error shapes (similar categories, prototype pull, tone steps), don't-know rates,
+confidences, rounding habits. Targets, four per condition: rough-set top-1 and top-10 and the query's
+false negatives (results texts of sections 3.3.3.4 / 3.3.3.3; the conclusion's 92.67 / 73.83 and
+2.3 / 3.8 come without counts) and the query's top-10 (conclusion 3.5: 55.2 / 42.0, on 1200 views of
+its 240-person gallery). Fit: interval by bisection on the query FN, categorical and perception by
+minimum chi-square over the four figures (the thesis's binomial errors on 480 / 1200 views plus ours),
+on 300 persons x (5 training + 2 test) views; rough sets and the query's top-10 on calibration seeds
+7001, 7011, ..., 7051 (3,600 test views), the FN on 24 seeds 7001-7231 (50,400 views); none is an
+evaluation seed and no other method was run. Produced by ``python -m app.simulator_calibration``
+(379 s wall here):
 
-=========  ===========  ========  ===============  ================  ===============  =====
-condition  categorical  interval  roughset top-1   roughset top-10   query FN         chi2
-=========  ===========  ========  ===============  ================  ===============  =====
-viewed     0.840        0.302     64.47 (60.32)    90.22 (92.29)     2.35 (2.33)      5.6
-forensic   0.580        0.297     53.72 (47.28)    84.94 (89.36)     8.37 (8.42)      15.7
-=========  ===========  ========  ===============  ================  ===============  =====
+=========  =====  ========  ==========  ==============  ===============  ==========  ============  =====
+condition  categ  interval  perception  roughset top-1  roughset top-10  query FN    query top-10  chi2
+=========  =====  ========  ==========  ==============  ===============  ==========  ============  =====
+viewed     0.800  0.302     4.0         66.64 (60.32)   90.92 (92.29)    2.34 (2.33) 60.36 (55.2)  17.9
+forensic   0.580  0.297     (viewed)    55.64 (47.28)   85.61 (89.36)    8.37 (8.42) 49.61 (42.0)  39.5
+=========  =====  ========  ==========  ==============  ===============  ==========  ============  =====
 
-(thesis in brackets; first principles on the same seeds: 34.94 / 70.31 / 60.97 viewed, 11.94 / 39.81
-/ 71.13 forensic). The FN is matched; the rough-set pair is not, in the same direction in both cases:
-on the thesis's witnesses the true person is less often first but more often in the top 10 than one
-error scale can give (residuals +4.2 / -2.1 points viewed, +6.4 / -4.4 forensic, 1-3 of the thesis's
-own standard errors). The fit was not forced further. Consequences worth knowing: the calibrated
-forensic facial answers are about as accurate as the viewed ones (face type 0.71 vs 0.71: the
-thesis's forensic figures are only a little below its viewed ones); forensic stays worse through
-don't-knows, gender, age and height; and the query method, not fitted, reaches top-10 96 / 88 %
-against the thesis's 55.2 / 42.0 on its 240-person gallery of another composition, so on this
-preset the query ranks better than rough sets. No figure used here pins the perception shift (label
-vs what witnesses see; rough sets learn from views and do not notice it, the query matches labels):
-with every other knob as calibrated, a facial shift probability of 0.21 (this preset) / 0.50 / 0.65 /
-0.80 / 1.0 gives the query's top-10 96 / 90 / 84 / 77 / 62 % viewed (roughset 90 % throughout), so
-the thesis's 55.2 would need faces that never read as labelled: its query figure reflects its
-gallery (the thesis itself explains it by crowded age windows), not witness noise; it was not fitted.
+(thesis in brackets; first principles on the same seeds: 34.94 / 70.31 / 60.97 / 35.00 viewed, 11.94 /
+39.81 / 71.13 / 22.50 forensic). What pins the perception knob: the rough sets learn from views and do
+not notice it, the query matches labels. With every other knob as calibrated, a perception of 1 / 2 /
+3 / 3.75 / 4 (facial shift 0.25 / 0.5 / 0.75 / 0.94 / 1.0) gives the query's top-10 about 96 / 90 / 79
+/ 66 / 60 % viewed, rough sets 91-92 % throughout. The fit sits at the grid's end, 4: every categorical
+facial label reads to lay witnesses as a look-alike category (a rounder face, the next tone), and it
+still leaves the query 5 / 8 points above the thesis's top-10. That is a strong statement about the
+thesis's labels, and it is the one the thesis's own figures make: its witnesses agree with each other
+(rough sets, trained on their views, rank well) far more than with the expert's labels (the query,
+matching labels, ranks the true person in its top 10 only 55 % of the time although its filter keeps
+him 97.7 % of the time). The thesis says as much in its conclusion (the query "requires an expert to
+label the database, while the rough set based approach utilizes general/common man views"). Not fitted
+and matched anyway: the query's cumulative top-20, 82.5 % viewed against the thesis's 81.7 (seed
+2024). The rough-set pair is still off in one direction (true person less often first but more often
+in the top 10 on the thesis's witnesses than one error scale gives: +6.3 / -1.4 points viewed, +8.4 /
+-3.8 forensic). Consequences worth knowing: the calibrated forensic facial answers are about as
+accurate as the viewed ones (the thesis's forensic figures are only a little below its viewed ones);
+forensic stays worse through don't-knows, gender, age and height. The first calibration (three
+figures; ``calibrated_v1``: categorical 0.84 viewed, shift 0.21) left the query's top-10 at 96 / 88 %.
 
 First-principles parameters (the ``first_principles`` preset).
 
@@ -227,10 +238,19 @@ class CalibrationKnobs:
     scale the population's perception (shift probabilities; perceived age/height offset SDs): the
     population is shared by both conditions, and the viewed case is the one closest to perception
     itself. Don't-know rates, confidences, rounding habits and the shapes of the errors are unchanged.
+
+    ``perception`` (viewed knobs only; None = ``categorical``, as the first calibration had it) scales the
+    facial shift probabilities on their own, each capped at 1: how often the expert's label is not what
+    lay witnesses see. The query's top-10 is the one thesis figure that pins it (``simulator_calibration``).
     """
 
     categorical: float = 1.0
     interval: float = 1.0
+    perception: float | None = None
+
+    @property
+    def shift_scale(self) -> float:
+        return self.categorical if self.perception is None else self.perception
 
 
 @dataclass(frozen=True)
@@ -301,7 +321,7 @@ def scaled_params(knobs: dict[str, CalibrationKnobs], name: str = "scaled") -> S
     for condition, base in FIRST_PRINCIPLES.conditions.items():
         k = knobs.get(condition, CalibrationKnobs())
         c, i = k.categorical, k.interval
-        if c <= 0 or i <= 0:
+        if c <= 0 or i <= 0 or k.shift_scale <= 0:
             raise ValueError(f"calibration knobs must be positive, got {k}")
         conditions[condition] = replace(
             base, gender_error=min(c * base.gender_error, 0.5),
@@ -313,7 +333,7 @@ def scaled_params(knobs: dict[str, CalibrationKnobs], name: str = "scaled") -> S
     viewed = knobs.get("viewed", CalibrationKnobs())
     base_p = FIRST_PRINCIPLES.perception
     perception = PerceptionParameters(
-        {key: min(viewed.categorical * p, 1.0) for key, p in base_p.shift_probability.items()},
+        {key: min(viewed.shift_scale * p, 1.0) for key, p in base_p.shift_probability.items()},
         viewed.interval * base_p.age_sd, viewed.interval * base_p.height_sd)
     return SimulatorParams(name, perception, conditions,
                            {condition: knobs.get(condition, CalibrationKnobs()) for condition in conditions})
@@ -321,11 +341,19 @@ def scaled_params(knobs: dict[str, CalibrationKnobs], name: str = "scaled") -> S
 
 # CALIBRATED_KNOBS: see the module docstring ("Calibrated preset") for the run that produced them.
 CALIBRATED_KNOBS: dict[str, CalibrationKnobs] = {
-    "viewed": CalibrationKnobs(categorical=0.84, interval=0.302),
+    "viewed": CalibrationKnobs(categorical=0.8, interval=0.302, perception=4.0),
     "forensic": CalibrationKnobs(categorical=0.58, interval=0.297),
 }
 CALIBRATED = scaled_params(CALIBRATED_KNOBS, "calibrated")
-PRESETS: dict[str, SimulatorParams] = {"calibrated": CALIBRATED, "first_principles": FIRST_PRINCIPLES}
+# The first calibration (three figures, no perception knob: the shift followed ``categorical``), kept to
+# show what the query's top-10 changes: on it the expert's labels agree with what witnesses see.
+CALIBRATED_V1_KNOBS: dict[str, CalibrationKnobs] = {
+    "viewed": CalibrationKnobs(categorical=0.84, interval=0.302),
+    "forensic": CalibrationKnobs(categorical=0.58, interval=0.297),
+}
+CALIBRATED_V1 = scaled_params(CALIBRATED_V1_KNOBS, "calibrated_v1")
+PRESETS: dict[str, SimulatorParams] = {"calibrated": CALIBRATED, "calibrated_v1": CALIBRATED_V1,
+                                       "first_principles": FIRST_PRINCIPLES}
 DEFAULT_PRESET = "calibrated"
 DEFAULT_PARAMS = PRESETS[DEFAULT_PRESET]
 # The default preset's values under their old module-level names.

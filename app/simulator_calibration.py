@@ -4,45 +4,53 @@ Why: the first-principles preset (``SimulatorParams.first_principles()``) makes 
 far worse than the thesis reports on its real witnesses (rough sets top-10 74 % viewed against 92.29 %,
 query false negatives 64 % against 2.33 %), so its witnesses are much noisier than the only real
 witness data we have figures for. The calibrated preset keeps every first-principles choice (marginals,
-error shapes, confidences, don't-know rates, rounding habits) and fits two interpretable knobs per
-condition (``simulator.CalibrationKnobs``): ``categorical``, a scale of every categorical error
-probability, and ``interval``, a scale of every age/height error magnitude.
+error shapes, confidences, don't-know rates, rounding habits) and fits interpretable knobs
+(``simulator.CalibrationKnobs``): per condition ``categorical``, a scale of every categorical error
+probability, and ``interval``, a scale of every age/height error magnitude; for the population (fitted
+on the viewed case, shared by the forensic one) ``perception``, a scale of the facial shift
+probabilities: how often the expert's label is not what lay witnesses see.
 
-Targets (percent), thesis section 3.3.3.3 "Result and Discussion" and 3.3.3.4 "Results and discussions";
-where the results text and the conclusion (3.5) disagree, the results text is used: it gives the
-counts behind its figures (443 of 480 test views), its viewed and forensic figures agree with each
-other (92.29 - 2.92 = 89.37), and the top-1 figures exist only there; the conclusion's 92.67 / 73.83
-and FN 2.3 / 3.8 come without any count.
+Targets (percent), thesis section 3.3.3.3 "Result and Discussion", 3.3.3.4 "Results and discussions"
+and conclusion 3.5; where the results text and the conclusion disagree, the results text is used: it
+gives the counts behind its figures (443 of 480 test views), its viewed and forensic figures agree with
+each other (92.29 - 2.92 = 89.37), and the top-1 figures exist only there; the conclusion's 92.67 /
+73.83 and FN 2.3 / 3.8 come without any count. The query's top-10 exists only in the conclusion.
 
-=========  =================  ==================  =================
-condition  roughset top-1     roughset top-10     query FN (+-5 y, +-5 cm)
-=========  =================  ==================  =================
-viewed     60.32 (480 views)  92.29 (480 views)   2.33 (1200 views)
-forensic   47.28 (480 views)  89.36 (480 views)   8.42 (1200 views)
-=========  =================  ==================  =================
+=========  =================  ==================  ========================  =====================
+condition  roughset top-1     roughset top-10     query FN (+-5 y, +-5 cm)  query top-10
+=========  =================  ==================  ========================  =====================
+viewed     60.32 (480 views)  92.29 (480 views)   2.33 (1200 views)         55.2 (1200 views)
+forensic   47.28 (480 views)  89.36 (480 views)   8.42 (1200 views)         42.0 (1200 views)
+=========  =================  ==================  ========================  =====================
+
+The query's figures come from the thesis's 240-person gallery, its rough-set figures from a 300-person
+one; both are fitted on our 300-person simulated gallery (the thesis compares the two methods only
+across galleries; the first calibration, ``simulator.CALIBRATED_V1_KNOBS``, left the query's top-10 out
+and reported it as a check, which it failed by 40 points).
 
 The methods are the committed ones at their defaults (``RoughSetMethod()``, the engine's defaults;
 the query's filter exactly as ``QueryMethod``), on the evaluation's protocol (``run_evaluation``:
 300 persons, 5 training + 2 test views per person, test views from other witnesses), on calibration
-seeds none of which is an evaluation seed: rough sets on the 6 ``CALIBRATION_SEEDS`` (3,600 test
-views), the query FN on the 24 ``FN_SEEDS`` (its seed-to-seed spread is larger than a binomial count
-says: every simulated witness's age and height bias is shared by its 15 views; on 3 seeds the fit was
-0.7 points off on others). No other method is run (``witness_model`` never is).
+seeds none of which is an evaluation seed: rough sets and the query's top-10 on the 6
+``CALIBRATION_SEEDS`` (3,600 test views), the query FN on the 24 ``FN_SEEDS`` (its seed-to-seed spread
+is larger than a binomial count says: every simulated witness's age and height bias is shared by its 15
+views; on 3 seeds the fit was 0.7 points off on others). No other method is run (``witness_model``
+never is).
 
 Search, per condition (viewed first: its knobs also set the population's perception, which the
 forensic case then shares):
-1. For a given ``categorical`` c, ``interval`` i(c) is found by bisection so that the query's
-   false-negative rate (over every simulated view, training and test: the filter does not learn)
-   equals the thesis's: FN depends on i (and, through gender errors, a little on c), and it is the
-   most precise of the three figures.
-2. c is chosen on a coarse grid, then a fine one around the best, to minimise
-   chi2 = sum over the three figures of ((simulated - thesis) / se)^2, se^2 = p (1 - p) / n_thesis +
-   p (1 - p) / n_simulated: the thesis's own sampling error (its figures come from 480 or 1200 views)
-   plus ours. With one knob for two rough-set figures the fit cannot match both when the
-   simulator's rank distribution has another shape than the thesis's; chi2 then says by how much.
+1. For given ``categorical`` c (and, viewed, ``perception`` s), ``interval`` i(c, s) is found by
+   bisection so that the query's false-negative rate (over every simulated view, training and test:
+   the filter does not learn) equals the thesis's: FN depends on i (and, through gender errors, a
+   little on c), and it is the most precise of the figures.
+2. (c, s) is chosen on coarse grids (s only for viewed, ``PERCEPTION_GRID``), then c on a fine grid
+   and s by ``PERCEPTION_FINE`` steps around the best, to minimise chi2 = sum over the four figures
+   of ((simulated - thesis) / se)^2, se^2 = p (1 - p) / n_thesis + p (1 - p) / n_simulated: the
+   thesis's own sampling error (its figures come from 480 or 1200 views) plus ours. With one knob for
+   two rough-set figures the fit cannot match both when the simulator's rank distribution has another
+   shape than the thesis's; chi2 then says by how much.
 3. The knobs are rounded to 3 decimals and the figures re-measured there; the report shows every
-   step of the search, the figures reached, the residuals and, as an out-of-sample check that was not
-   fitted, the query's top-10 against the thesis's 55.2 / 42.0 (conclusion 3.5, 240 persons).
+   step of the search, the figures reached and the residuals.
 
 The frozen result is ``simulator.CALIBRATED_KNOBS``; the simulator's module docstring records the run.
 """
@@ -85,15 +93,22 @@ THESIS_TARGETS: dict[str, dict[str, ThesisFigure]] = {
         "roughset_top1": ThesisFigure(60.32, 480, "3.3.3.4 results text (conclusion: none)"),
         "roughset_top10": ThesisFigure(92.29, 480, "3.3.3.4 results text, 443 of 480 (conclusion: 92.67)"),
         "query_fn": ThesisFigure(2.33, 1200, "3.3.3.3 results text (conclusion: 2.3)"),
+        "query_top10": ThesisFigure(55.2, 1200, "conclusion 3.5, 1200 views of a 240-person gallery"),
     },
     "forensic": {
         "roughset_top1": ThesisFigure(47.28, 480, "3.3.3.4 results text (conclusion: none)"),
         "roughset_top10": ThesisFigure(89.36, 480, "3.3.3.4 results text, 92.29 - 2.92 (conclusion: 73.83)"),
         "query_fn": ThesisFigure(8.42, 1200, "3.3.3.3 results text (conclusion: 3.8)"),
+        "query_top10": ThesisFigure(42.0, 1200, "conclusion 3.5, 1200 views of a 240-person gallery"),
     },
 }
-QUERY_TOP10_CHECK = {"viewed": 55.2, "forensic": 42.0}  # conclusion 3.5; not fitted, reported only
-FIGURE_NAMES = ("roughset_top1", "roughset_top10", "query_fn")
+FIGURE_NAMES = ("roughset_top1", "roughset_top10", "query_fn", "query_top10")
+# The viewed ``perception`` knob (facial shift probability = 0.25 x knob, special mark 0.10 x knob, capped
+# at 1). 1 = first principles; at 4 every categorical facial label reads as a look-alike to witnesses,
+# and beyond only the special mark would still change (a mole read as no mole), so the search stops there.
+PERCEPTION_GRID: tuple[float, ...] = (1.0, 2.0, 3.0, 4.0)
+PERCEPTION_FINE: tuple[float, ...] = (-0.5, -0.25, 0.25, 0.5)
+PERCEPTION_RANGE = (1.0, 4.0)
 
 
 @dataclass
@@ -105,7 +120,7 @@ class Figures:
     query_fn: float
     test_views: int  # rough-set test views counted
     fn_views: int  # views the FN was counted on
-    query_top10: float | None = None
+    query_top10: float  # on the same test views as the rough sets
 
     def value(self, name: str) -> float:
         return float(getattr(self, name))
@@ -192,9 +207,9 @@ def query_fn(params: SimulatorParams, condition: str, *, persons: int = PERSONS,
 
 def measure(params: SimulatorParams, condition: str, *, persons: int = PERSONS,
             seeds: Sequence[int] = CALIBRATION_SEEDS, fn_seeds: Sequence[int] = FN_SEEDS,
-            train_views: int = TRAIN_VIEWS, test_views: int = TEST_VIEWS, with_query_top10: bool = False) -> Figures:
-    """The thesis's figures for ``condition`` on simulated witnesses of ``params``: rough sets (and the
-    query's top-10) pooled over ``seeds``, the query FN over ``fn_seeds``."""
+            train_views: int = TRAIN_VIEWS, test_views: int = TEST_VIEWS) -> Figures:
+    """The thesis's figures for ``condition`` on simulated witnesses of ``params``: rough sets and the
+    query's top-10 pooled over ``seeds``, the query FN over ``fn_seeds``."""
     top1 = top10 = tests = 0
     query_hits = []
     for seed in seeds:
@@ -203,12 +218,10 @@ def measure(params: SimulatorParams, condition: str, *, persons: int = PERSONS,
         top1 += int(np.sum(positions <= 1))
         top10 += int(np.sum(positions <= 10))
         tests += len(test)
-        if with_query_top10:
-            query_hits.append(_query_top10(population, test) * len(test))
+        query_hits.append(_query_top10(population, test) * len(test))
     fn, counted = query_fn(params, condition, persons=persons, seeds=fn_seeds, train_views=train_views,
                            test_views=test_views)
-    return Figures(100.0 * top1 / tests, 100.0 * top10 / tests, fn, tests, counted,
-                   sum(query_hits) / tests if with_query_top10 else None)
+    return Figures(100.0 * top1 / tests, 100.0 * top10 / tests, fn, tests, counted, sum(query_hits) / tests)
 
 
 def chi_square(figures: Figures, condition: str, names: Sequence[str] = FIGURE_NAMES) -> float:
@@ -246,38 +259,44 @@ class CalibrationResult:
     def format_report(self) -> str:
         s = self.settings
         lines = [f"Calibration of the witness simulator: {s['persons']} persons, {s['train_views']} training + "
-                 f"{s['test_views']} test views per person; rough sets on seeds {', '.join(map(str, s['seeds']))} "
-                 f"({self.figures['viewed'].test_views} test views), query FN on {len(s['fn_seeds'])} seeds "
-                 f"({self.figures['viewed'].fn_views} views); {s['seconds']:.0f} s",
-                 "Search (interval by bisection on the query FN for each categorical value; chi2 over the "
-                 "three figures):",
-                 f"  {'condition':<9} {'stage':<6} {'categ.':>7} {'interval':>8} {'rs top-1':>9} {'rs top-10':>9} "
-                 f"{'query FN':>9} {'chi2':>8}"]
+                 f"{s['test_views']} test views per person; rough sets and query top-10 on seeds "
+                 f"{', '.join(map(str, s['seeds']))} ({self.figures['viewed'].test_views} test views), query FN on "
+                 f"{len(s['fn_seeds'])} seeds ({self.figures['viewed'].fn_views} views); {s['seconds']:.0f} s",
+                 "Search (interval by bisection on the query FN for each categorical / perception pair; chi2 over "
+                 "the four figures):",
+                 f"  {'condition':<9} {'stage':<6} {'categ.':>7} {'interval':>8} {'percep.':>7} {'rs top-1':>9} "
+                 f"{'rs top-10':>9} {'query FN':>9} {'q top-10':>9} {'chi2':>8}"]
         for step in self.steps:
-            f = step.figures
-            lines.append(f"  {step.condition:<9} {step.stage:<6} {step.knobs.categorical:>7.3f} "
-                         f"{step.knobs.interval:>8.3f} {f.roughset_top1:>9.2f} {f.roughset_top10:>9.2f} "
-                         f"{f.query_fn:>9.2f} {step.chi2:>8.2f}")
-        lines.append("Result (percent; thesis figures from the results texts of 3.3.3.3 / 3.3.3.4):")
-        lines.append(f"  {'condition':<9} {'preset':<17} {'categ.':>7} {'interval':>8} {'rs top-1':>9} "
-                     f"{'rs top-10':>9} {'query FN':>9} {'q top-10':>9} {'chi2':>8}")
+            f, k = step.figures, step.knobs
+            lines.append(f"  {step.condition:<9} {step.stage:<6} {k.categorical:>7.3f} {k.interval:>8.3f} "
+                         f"{_perception(k):>7} {f.roughset_top1:>9.2f} {f.roughset_top10:>9.2f} "
+                         f"{f.query_fn:>9.2f} {f.query_top10:>9.2f} {step.chi2:>8.2f}")
+        lines.append("Result (percent; thesis figures from the results texts of 3.3.3.3 / 3.3.3.4 and, for the "
+                     "query's top-10, conclusion 3.5):")
+        lines.append(f"  {'condition':<9} {'preset':<17} {'categ.':>7} {'interval':>8} {'percep.':>7} "
+                     f"{'rs top-1':>9} {'rs top-10':>9} {'query FN':>9} {'q top-10':>9} {'chi2':>8}")
         for condition in self.knobs:
             t = THESIS_TARGETS[condition]
-            lines.append(f"  {condition:<9} {'thesis':<17} {'':>7} {'':>8} {t['roughset_top1'].value:>9.2f} "
-                         f"{t['roughset_top10'].value:>9.2f} {t['query_fn'].value:>9.2f} "
-                         f"{QUERY_TOP10_CHECK[condition]:>9.2f} {'':>8}")
+            lines.append(f"  {condition:<9} {'thesis':<17} {'':>7} {'':>8} {'':>7} "
+                         + " ".join(f"{t[name].value:>9.2f}" for name in FIGURE_NAMES) + f" {'':>8}")
             for label, figures, knobs in (("calibrated", self.figures[condition], self.knobs[condition]),
                                           ("first_principles", self.first_principles[condition],
                                            CalibrationKnobs())):
-                qt = f"{figures.query_top10:>9.2f}" if figures.query_top10 is not None else f"{'-':>9}"
                 lines.append(f"  {condition:<9} {label:<17} {knobs.categorical:>7.3f} {knobs.interval:>8.3f} "
-                             f"{figures.roughset_top1:>9.2f} {figures.roughset_top10:>9.2f} "
-                             f"{figures.query_fn:>9.2f} {qt} {chi_square(figures, condition):>8.2f}")
+                             f"{_perception(knobs):>7} "
+                             + " ".join(f"{figures.value(name):>9.2f}" for name in FIGURE_NAMES)
+                             + f" {chi_square(figures, condition):>8.2f}")
         lines.append("Frozen as simulator.CALIBRATED_KNOBS = {")
         for condition, k in self.knobs.items():
-            lines.append(f'    "{condition}": CalibrationKnobs(categorical={k.categorical}, interval={k.interval}),')
+            extra = f", perception={k.perception}" if k.perception is not None else ""
+            lines.append(f'    "{condition}": CalibrationKnobs(categorical={k.categorical}, interval={k.interval}'
+                         f'{extra}),')
         lines.append("}")
         return "\n".join(lines)
+
+
+def _perception(knobs: CalibrationKnobs) -> str:
+    return "-" if knobs.perception is None else f"{knobs.perception:.3f}"
 
 
 def _fit_interval(make: Callable[[float], SimulatorParams], condition: str, target: float, kw: dict) -> float:
@@ -301,8 +320,15 @@ def _fit_interval(make: Callable[[float], SimulatorParams], condition: str, targ
 def calibrate(*, persons: int = PERSONS, seeds: Sequence[int] = CALIBRATION_SEEDS,
               fn_seeds: Sequence[int] = FN_SEEDS, train_views: int = TRAIN_VIEWS, test_views: int = TEST_VIEWS,
               coarse: Sequence[float] = COARSE_GRID, fine_step: float | None = FINE_STEP,
+              perception: Sequence[float] = PERCEPTION_GRID, perception_fine: Sequence[float] = PERCEPTION_FINE,
               log: Callable[[str], None] | None = None) -> CalibrationResult:
-    """Fit ``CalibrationKnobs`` per condition to the thesis's figures (module docstring); deterministic."""
+    """Fit ``CalibrationKnobs`` per condition to the thesis's figures (module docstring); deterministic.
+
+    Viewed: every (perception, categorical) pair of the coarse grids, the interval bisected for each;
+    then, at the best pair, the categorical fine grid and the perception steps ``perception_fine``
+    (within ``PERCEPTION_RANGE``). Forensic: the population (hence perception) is the viewed one, so
+    only categorical and interval are searched.
+    """
     start = time.perf_counter()
     kw = dict(persons=persons, seeds=tuple(seeds), fn_seeds=tuple(fn_seeds), train_views=train_views,
               test_views=test_views)
@@ -311,43 +337,51 @@ def calibrate(*, persons: int = PERSONS, seeds: Sequence[int] = CALIBRATION_SEED
     for condition in ("viewed", "forensic"):
         target_fn = THESIS_TARGETS[condition]["query_fn"].value
         fixed = dict(knobs)
+        tried: dict[tuple[float, float | None], CalibrationStep] = {}
 
-        def params_for(c: float, i: float) -> SimulatorParams:
-            return scaled_params(fixed | {condition: CalibrationKnobs(c, i)}, "search")
-
-        tried: dict[float, CalibrationStep] = {}
-
-        def evaluate(c: float, stage: str) -> CalibrationStep:
+        def evaluate(c: float, s: float | None, stage: str) -> CalibrationStep:
             c = round(c, 6)
-            if c not in tried:
-                i = _fit_interval(lambda x: params_for(c, x), condition, target_fn, kw)
-                figures = measure(params_for(c, i), condition, **kw)
-                tried[c] = CalibrationStep(condition, CalibrationKnobs(c, i), figures, chi_square(figures, condition),
-                                           stage)
-                steps.append(tried[c])
-                if log:
-                    f = tried[c].figures
-                    log(f"{condition:<9} {stage:<6} categorical {c:.3f} interval {i:.3f}: roughset top-1 "
-                        f"{f.roughset_top1:.2f} top-10 {f.roughset_top10:.2f}, query FN {f.query_fn:.2f}, "
-                        f"chi2 {tried[c].chi2:.2f}")
-            return tried[c]
+            s = None if s is None else round(s, 6)
+            if (c, s) not in tried:
+                def params_for(i: float) -> SimulatorParams:
+                    return scaled_params(fixed | {condition: CalibrationKnobs(c, i, s)}, "search")
 
-        best = min((evaluate(c, "coarse") for c in coarse), key=lambda step: step.chi2)
+                i = _fit_interval(params_for, condition, target_fn, kw)
+                figures = measure(params_for(i), condition, **kw)
+                step = CalibrationStep(condition, CalibrationKnobs(c, i, s), figures, chi_square(figures, condition),
+                                       stage)
+                tried[(c, s)] = step
+                steps.append(step)
+                if log:
+                    f = step.figures
+                    log(f"{condition:<9} {stage:<6} categorical {c:.3f} interval {i:.3f} perception "
+                        f"{_perception(step.knobs)}: roughset top-1 {f.roughset_top1:.2f} top-10 "
+                        f"{f.roughset_top10:.2f}, query FN {f.query_fn:.2f} top-10 {f.query_top10:.2f}, "
+                        f"chi2 {step.chi2:.2f}")
+            return tried[(c, s)]
+
+        shifts: Sequence[float | None] = tuple(perception) if condition == "viewed" else (None,)
+        best = min((evaluate(c, s, "coarse") for s in shifts for c in coarse), key=lambda step: step.chi2)
         if fine_step:
-            centre = best.knobs.categorical
+            centre, s = best.knobs.categorical, best.knobs.perception
             for j in range(-4, 5):
-                c = centre + j * fine_step
-                if c > 0:
-                    evaluate(c, "fine")
+                if centre + j * fine_step > 0:
+                    evaluate(centre + j * fine_step, s, "fine")
+            if s is not None:
+                for ds in perception_fine:
+                    if PERCEPTION_RANGE[0] <= s + ds <= PERCEPTION_RANGE[1]:
+                        evaluate(centre, s + ds, "fine")
             best = min(tried.values(), key=lambda step: step.chi2)
-        knobs[condition] = CalibrationKnobs(round(best.knobs.categorical, 3), round(best.knobs.interval, 3))
+        k = best.knobs
+        knobs[condition] = CalibrationKnobs(round(k.categorical, 3), round(k.interval, 3),
+                                            None if k.perception is None else round(k.perception, 3))
     figures, first, chi2 = {}, {}, {}
     final = scaled_params(knobs, "calibrated")
     for condition in knobs:
-        figures[condition] = measure(final, condition, with_query_top10=True, **kw)
+        figures[condition] = measure(final, condition, **kw)
         chi2[condition] = chi_square(figures[condition], condition)
         steps.append(CalibrationStep(condition, knobs[condition], figures[condition], chi2[condition], "final"))
-        first[condition] = measure(simulator.FIRST_PRINCIPLES, condition, with_query_top10=True, **kw)
+        first[condition] = measure(simulator.FIRST_PRINCIPLES, condition, **kw)
     settings = dict(kw, seeds=list(seeds), fn_seeds=list(fn_seeds), seconds=time.perf_counter() - start)
     return CalibrationResult(knobs, figures, first, chi2, steps, settings)
 

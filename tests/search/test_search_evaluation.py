@@ -58,7 +58,8 @@ def test_simulator_preset_is_chosen_and_reported():
     assert "first_principles simulator" in harsh.format_table()
     data = harsh.to_json()
     assert data["simulator"]["preset"] == "first_principles"
-    assert data["simulator"]["knobs"]["viewed"] == {"categorical": 1.0, "interval": 1.0}
+    assert data["simulator"]["knobs"]["viewed"] == {"categorical": 1.0, "interval": 1.0, "perception": None}
+    assert default.to_json()["simulator"]["knobs"]["viewed"]["perception"] == 4.0  # the fitted label shift
     # the first-principles witnesses miss the query's +-5 year / +-5 cm window far more often
     fn = {(r.condition, res.simulator): r.false_negatives for res in (harsh, default) for r in res.results}
     for condition in ("viewed", "forensic"):

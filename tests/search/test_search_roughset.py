@@ -45,13 +45,32 @@ def test_ranks_the_true_person_far_above_chance(fitted, small_viewed):
 
 def test_beats_query_on_top_10_when_the_filter_loses_the_suspect(small_viewed_harsh):
     """Rough sets rank every person with views, the query only those its filter admits: with witnesses
-    whose age or height often misses the window (first-principles simulator) rough sets rank better.
-    On the calibrated witnesses the query's filter loses about 3 % and the query ranks better (the
-    evaluation's figures), so that comparison is not a property of the method."""
+    whose age or height often misses the window (first-principles simulator) rough sets rank better."""
     sim = small_viewed_harsh
     method = RoughSetMethod()
     method.fit(sim.gallery, sim.views)
     assert sim.hit_rate(method, 10) > sim.hit_rate(QueryMethod(use_confidence=False), 10)
+
+
+def test_beats_query_when_labels_are_not_what_witnesses_see(fitted, small_viewed):
+    """On the calibrated witnesses the query's filter keeps the suspect about 97 % of the time, but the
+    expert's labels read to witnesses as look-alikes (the calibration's fit to the thesis's query top-10):
+    rough sets, which learn from the witnesses' views, rank better at top-1 and top-10."""
+    query = QueryMethod(use_confidence=False)
+    for k in (1, 10):
+        assert small_viewed.hit_rate(fitted, k) > small_viewed.hit_rate(query, k)
+
+
+def test_query_wins_where_labels_agree_with_witnesses():
+    """The other side of the same coin (calibrated_v1: labels agree with what witnesses see): the query,
+    which matches labels, ranks better at top-1; which of the thesis's methods wins is a property of
+    the labels, not of either method."""
+    from tests.search.conftest import Simulation
+
+    sim = Simulation(persons=120, train=5, test=1, condition="viewed", seed=314, params="calibrated_v1")
+    method = RoughSetMethod()
+    method.fit(sim.gallery, sim.views)
+    assert sim.hit_rate(QueryMethod(use_confidence=False), 1) > sim.hit_rate(method, 1)
 
 
 def test_explanations_show_the_voting_rules(fitted, small_viewed):

@@ -110,10 +110,12 @@ def test_trusted_answers_only(fitted, small_viewed):
 
 def test_unsure_answers_weigh_less_than_sure_ones(fitted, small_viewed):
     gallery = small_viewed.gallery
-    record = gallery.record(0)
+    # The face type witnesses see in person 0 (on the calibrated simulator never the expert's label, so
+    # a sure answer of the label itself is evidence against: witnesses who are sure are mostly right).
+    seen = int(small_viewed.population.perceived_codes[0, FACIAL_KEYS.index("face_type")])
     llr = {}
     for confidence in ("sure", "unsure"):
-        d = encode_description({"face_type": record["face_type"]}, {"face_type": confidence}, "viewed")
+        d = encode_description({"face_type": seen}, {"face_type": confidence}, "viewed")
         ranking = fitted.rank(gallery, [d], limit=len(gallery))
         e = ranking.explanations[ranking.rank_of(0) - 1]
         llr[confidence] = e["contributions"]["face_type"]["llr"]

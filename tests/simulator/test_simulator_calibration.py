@@ -31,7 +31,8 @@ def test_measurements_are_the_methods_own(condition):
 
 @pytest.fixture(scope="module")
 def small_run():
-    return calibration.calibrate(persons=300, seeds=(11,), fn_seeds=(11, 21, 31), coarse=(0.6, 1.0), fine_step=None)
+    return calibration.calibrate(persons=300, seeds=(11,), fn_seeds=(11, 21, 31), coarse=(0.6, 1.0), fine_step=None,
+                                 perception=(1.0, 4.0))
 
 
 def test_small_calibration_moves_roughset_toward_the_thesis(small_run):
@@ -52,3 +53,15 @@ def test_small_calibration_reports_its_search(small_run):
     params = small_run.params()
     assert params.knobs == small_run.knobs
     assert all(0 < k.categorical <= 1 and 0 < k.interval for k in small_run.knobs.values())
+
+
+def test_small_calibration_fits_the_label_shift_to_the_query_top10(small_run):
+    """The query's top-10 is the figure that pins the perception knob: with labels that agree with what
+    witnesses see (1.0) the query's top-10 is far above the thesis's 55.2 %, so the fit moves away."""
+    viewed = [step for step in small_run.steps if step.condition == "viewed" and step.stage == "coarse"]
+    assert {step.knobs.perception for step in viewed} == {1.0, 4.0}
+    top10 = {s: max(step.figures.query_top10 for step in viewed if step.knobs.perception == s) for s in (1.0, 4.0)}
+    assert top10[4.0] < top10[1.0] - 10  # labels that read as look-alikes cost the query, not the rough sets
+    assert small_run.knobs["viewed"].perception == 4.0
+    assert small_run.knobs["forensic"].perception is None  # the population is the viewed one
+    assert "q top-10" in small_run.format_report() and "55.20" in small_run.format_report()
