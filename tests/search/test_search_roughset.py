@@ -4,7 +4,9 @@ import pytest
 from app import vocabulary as vocab
 from app.search.gallery import TrainingViews, encode_description
 from app.search.methods.query import QueryMethod
-from app.search.methods.roughset import RoughSetMethod, encode_description as rs_encode, encode_views
+from app.search.methods.roughset import RoughSetMethod, encode_views
+from app.search.methods.roughset import encode_description as rs_encode
+from tests.search.conftest import Simulation
 
 pytest.importorskip("app.roughset")
 
@@ -65,8 +67,6 @@ def test_query_wins_where_labels_agree_with_witnesses():
     """The other side of the same coin (calibrated_v1: labels agree with what witnesses see): the query,
     which matches labels, ranks better at top-1; which of the thesis's methods wins is a property of
     the labels, not of either method."""
-    from tests.search.conftest import Simulation
-
     sim = Simulation(persons=120, train=5, test=1, condition="viewed", seed=314, params="calibrated_v1")
     method = RoughSetMethod()
     method.fit(sim.gallery, sim.views)
