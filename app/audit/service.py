@@ -23,6 +23,11 @@ from app.common.types import utcnow
 GENESIS = "0" * 64
 # One fixed advisory-lock key serialises chain appends on PostgreSQL (SQLite serialises writers itself).
 _CHAIN_LOCK = 7_204_115
+# Built once: every search appends an event, and building the statements each time cost more than
+# running them (FINDINGS.md B10).
+_CHAIN_LOCK_SQL = text("SELECT pg_advisory_xact_lock(:key)")
+_LAST_HASH = select(AuditEvent.hash).order_by(AuditEvent.id.desc()).limit(1)
+_APPEND = insert(AuditEvent.__table__)
 
 
 @dataclass(frozen=True)
@@ -68,8 +73,8 @@ def record(
     rely on it (a login's new session row, for one), and the event comes after what it records."""
     session.flush()
     if session.get_bind().dialect.name == "postgresql":
-        session.execute(text("SELECT pg_advisory_xact_lock(:key)"), {"key": _CHAIN_LOCK})
-    prev = session.scalar(select(AuditEvent.hash).order_by(AuditEvent.id.desc()).limit(1))
+        session.execute(_CHAIN_LOCK_SQL, {"key": _CHAIN_LOCK})
+    prev = session.scalar(_LAST_HASH)
     event = SimpleNamespace(
         at=utcnow(),
         user_id=actor.user_id if actor else None,
@@ -83,7 +88,7 @@ def record(
         prev_hash=prev or GENESIS,
     )
     event.hash = compute_hash(event)  # type: ignore[arg-type]
-    session.execute(insert(AuditEvent.__table__).values(**vars(event)))
+    session.execute(_APPEND, vars(event))
 
 
 @dataclass

@@ -7,6 +7,8 @@ from typing import Annotated
 
 from fastapi import Depends, Request
 from fastapi.security import OAuth2PasswordBearer
+from sqlalchemy.orm import Session
+from starlette.concurrency import run_in_threadpool
 
 from app.audit.service import Actor, record
 from app.auth.models import AuthToken, User
@@ -61,18 +63,23 @@ CurrentPrincipal = Annotated[Principal, Depends(get_principal)]
 def require(role: str):
     """Dependency: the caller's role must be at least `role` (officer < analyst < admin)."""
 
-    def dependency(request: Request, principal: CurrentPrincipal, session: SessionDep) -> Principal:
+    # async: the role check itself is a dictionary lookup, so an allowed request does not pay a thread
+    # hop for it (FINDINGS.md B10); a denial writes its audit event on a worker thread.
+    async def dependency(request: Request, principal: CurrentPrincipal, session: SessionDep) -> Principal:
         if ROLE_RANK[principal.role] < ROLE_RANK[role]:
-            record(session, principal.actor, "access.denied", outcome="denied",
-                   detail={"path": request.url.path, "method": request.method, "needs": role,
-                           "role": principal.role})
-            session.commit()
+            detail = {"path": request.url.path, "method": request.method, "needs": role, "role": principal.role}
+            await run_in_threadpool(_record_denial, session, principal, detail)
             raise Forbidden(f"This needs the {role} role; your account is {principal.role}.",
                             {"needs": role, "role": principal.role})
         return principal
 
     dependency.required_role = role  # read by the access-matrix test and the docs
     return dependency
+
+
+def _record_denial(session: Session, principal: Principal, detail: dict) -> None:
+    record(session, principal.actor, "access.denied", outcome="denied", detail=detail)
+    session.commit()
 
 
 Officer = Annotated[Principal, Depends(require("officer"))]

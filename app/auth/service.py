@@ -9,7 +9,7 @@ from typing import Any
 
 from argon2 import PasswordHasher
 from argon2.exceptions import InvalidHashError, VerificationError
-from sqlalchemy import select, update
+from sqlalchemy import bindparam, select, update
 from sqlalchemy.orm import Session
 
 from app.audit.service import Actor, record
@@ -114,6 +114,11 @@ def login(session: Session, username: str, password: str, client_ip: str, user_a
     return token, user
 
 
+# Built once: every request authenticates (FINDINGS.md B10).
+_TOKEN_BY_HASH = select(AuthToken.__table__).where(AuthToken.token_hash == bindparam("digest"))
+_USER_BY_ID = select(User.__table__).where(User.id == bindparam("user_id"))
+
+
 def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
     """(user row, session row, whether last_used_at is due a refresh); raises Unauthorized. Reads only.
 
@@ -121,7 +126,7 @@ def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
     settings = get_settings()
     now = utcnow()
     # Plain rows (every request authenticates: ORM objects cost more than the two indexed reads).
-    row = session.execute(select(AuthToken.__table__).where(AuthToken.token_hash == token_digest(token))).first()
+    row = session.execute(_TOKEN_BY_HASH, {"digest": token_digest(token)}).first()
     if row is None or row.revoked_at is not None:
         raise Unauthorized("This session is not valid (logged out or never issued). Log in again.")
     if row.expires_at <= now:
@@ -129,7 +134,7 @@ def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
     if row.last_used_at + timedelta(minutes=settings.token_idle_minutes) <= now:
         raise Unauthorized(f"This session was idle for more than {settings.token_idle_minutes} minutes. "
                            "Log in again.")
-    user = session.execute(select(User.__table__).where(User.id == row.user_id)).first()
+    user = session.execute(_USER_BY_ID, {"user_id": row.user_id}).first()
     if user is None or not user.is_active:
         raise Unauthorized("This account is disabled; ask an administrator.")
     return user, row, now - row.last_used_at >= _TOUCH_EVERY

@@ -35,8 +35,11 @@ def current(session: Session, name: str) -> tuple[int, str]:
     return (row[0], row[1]) if row else (0, "")
 
 
+_ALL = select(DataVersion.name, DataVersion.version, DataVersion.stamp)  # read by every search
+
+
 def current_all(session: Session) -> dict[str, tuple[int, str]]:
     """Every dataset's (counter, stamp) in one read; (0, "") for one not yet changed."""
-    rows = session.execute(select(DataVersion.name, DataVersion.version, DataVersion.stamp)).all()
+    rows = session.execute(_ALL).all()
     found = {name: (version, stamp) for name, version, stamp in rows}
     return {name: found.get(name, (0, "")) for name in (PERSONS, VIEWS)}

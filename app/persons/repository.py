@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
 
-from sqlalchemy import Select, func, select
+from sqlalchemy import Select, bindparam, func, select
 from sqlalchemy.orm import Session
 
 from app.persons.models import Person, PersonPhoto, PersonVersion
@@ -85,17 +85,20 @@ def versions(session: Session, person_id: int) -> list[PersonVersion]:
                                 .order_by(PersonVersion.version)))
 
 
+# Built once: a search reads the photos of its 30 results on every request, and building and keying
+# the statement each time cost more than running it (FINDINGS.md B10).
+_PHOTOS_OF = (select(PersonPhoto.id, PersonPhoto.person_id, PersonPhoto.content_type, PersonPhoto.width,
+                     PersonPhoto.height, PersonPhoto.size_bytes)
+              .where(PersonPhoto.person_id.in_(bindparam("person_ids", expanding=True)),
+                     PersonPhoto.deleted_at.is_(None))
+              .order_by(PersonPhoto.id))
+
+
 def photos(session: Session, person_ids: Sequence[int]) -> dict[int, list[PersonPhoto]]:
     out: dict[int, list[PersonPhoto]] = {pid: [] for pid in person_ids}
     if not person_ids:
         return out
-    rows = session.execute(
-        select(PersonPhoto.id, PersonPhoto.person_id, PersonPhoto.content_type, PersonPhoto.width,
-               PersonPhoto.height, PersonPhoto.size_bytes)
-        .where(PersonPhoto.person_id.in_(list(person_ids)), PersonPhoto.deleted_at.is_(None))
-        .order_by(PersonPhoto.id)
-    ).all()
-    for row in rows:
+    for row in session.execute(_PHOTOS_OF, {"person_ids": list(person_ids)}):
         out[row.person_id].append(row)  # type: ignore[arg-type]
     return out
 

@@ -36,19 +36,37 @@ def _history(session: Session, person: Person, change: str, actor: Actor, reason
                               data=snapshot(person), changed_by=actor.username, reason=reason))
 
 
-def to_out(person: Person, photos: Iterable[Any] = ()) -> PersonOut:
+def to_out(person: Person | Any, photos: Iterable[Any] = ()) -> PersonOut:
+    """A stored record as the API shows it: an ORM object, or a plain row of the persons table.
+
+    Rows are read through their mapping: a search builds 30 of these, and attribute access on a row
+    costs about six times a mapping lookup (FINDINGS.md B10)."""
+    values = person._mapping if hasattr(person, "_mapping") else _Attributes(person)
+    pid, age, height = values["id"], values["age"], values["height_cm"]
     return PersonOut(
-        id=person.id, external_id=person.external_id,
-        **{key: getattr(person, key) for key in vocab.ATTRIBUTE_KEYS},
-        age_band=vocab.age_band(person.age) if person.age is not None else None,
-        height_band=vocab.height_band(person.height_cm) if person.height_cm is not None else None,
-        notes=person.notes, version=person.version, created_at=person.created_at,
-        created_by=person.created_by, updated_at=person.updated_at, updated_by=person.updated_by,
-        deleted_at=person.deleted_at,
+        id=pid, external_id=values["external_id"],
+        **{key: values[key] for key in vocab.ATTRIBUTE_KEYS},
+        age_band=vocab.age_band(age) if age is not None else None,
+        height_band=vocab.height_band(height) if height is not None else None,
+        notes=values["notes"], version=values["version"], created_at=values["created_at"],
+        created_by=values["created_by"], updated_at=values["updated_at"], updated_by=values["updated_by"],
+        deleted_at=values["deleted_at"],
         photos=[PhotoOut(id=p.id, content_type=p.content_type, width=p.width, height=p.height,
-                         size_bytes=p.size_bytes, url=f"/api/persons/{person.id}/photos/{p.id}")
+                         size_bytes=p.size_bytes, url=f"/api/persons/{pid}/photos/{p.id}")
                 for p in photos],
     )
+
+
+class _Attributes:
+    """``values[name]`` for an object's attributes (an ORM Person)."""
+
+    __slots__ = ("obj",)
+
+    def __init__(self, obj: Any):
+        self.obj = obj
+
+    def __getitem__(self, name: str) -> Any:
+        return getattr(self.obj, name)
 
 
 def create(session: Session, data: PersonCreate, actor: Actor, *, audit: bool = True) -> Person:

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 from fastapi import APIRouter, Response
-from sqlalchemy import select
+from sqlalchemy import bindparam, insert, select
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
@@ -34,6 +34,10 @@ from app.search.schemas import (
 )
 
 router = APIRouter(prefix="/api", tags=["search"])
+# Built once (every search reads its results' records): building and keying it per request cost more
+# than running it (FINDINGS.md B10).
+_PERSONS_BY_ID = select(Person.__table__).where(Person.__table__.c.id.in_(bindparam("ids", expanding=True)))
+_STORE_RUN = insert(SearchRun.__table__)
 
 
 def _json(value: Any) -> Any:
@@ -63,8 +67,7 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
     ranking = outcome.ranking
     person_ids = [int(outcome.gallery.ids[i]) for i in ranking.indices]
     # Plain rows, not ORM objects: 30 of them per search, read only to be shown.
-    table = Person.__table__
-    rows = {r.id: r for r in reader.execute(select(table).where(table.c.id.in_(person_ids)))}
+    rows = {r.id: r for r in reader.execute(_PERSONS_BY_ID, {"ids": person_ids})}
     photos = persons.photos(reader, person_ids)
     # The methods build explanations from plain Python types (their tests check it): no deep copy here.
     # model_construct: every part is already validated (PersonOut by to_out, plain JSON explanations).
@@ -79,21 +82,21 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
                                  train_seconds=model.train_seconds))
     request = {"method": method, "descriptions": descriptions, "confidences": confidences, "conditions": conditions,
                "limit": limit, "trusted": trusted, "threshold": threshold}
-    run = SearchRun(case_id=case_id, statement_ids=statement_ids, method=method, request=request,
-                    results=[{"rank": r.rank, "person_id": r.person.id, "external_id": r.person.external_id,
-                              "score": r.score} for r in results],
-                    model_version=outcome.model.version, created_by_id=principal.user.id,
-                    created_by=principal.user.username)
-    session.add(run)
-    session.flush()
-    record(session, principal.actor, "search.run", object_type="search", object_id=run.id,
+    # A plain INSERT, not an ORM object and a flush: the row is written once and never read back here.
+    search_id = session.execute(_STORE_RUN, {
+        "case_id": case_id, "statement_ids": statement_ids, "method": method, "request": request,
+        "results": [{"rank": r.rank, "person_id": r.person.id, "external_id": r.person.external_id,
+                     "score": r.score} for r in results],
+        "model_version": outcome.model.version, "created_by_id": principal.user.id,
+        "created_by": principal.user.username}).inserted_primary_key[0]
+    record(session, principal.actor, "search.run", object_type="search", object_id=search_id,
            detail={"method": method, "descriptions": descriptions, "case_id": case_id,
                    "statement_ids": statement_ids, "trusted": trusted, "threshold": threshold,
                    "returned": [r.person.id for r in results]})
     # The writes come last and commit here, so the write lock (SQLite) / audit-chain lock (PostgreSQL)
     # covers two inserts and a commit, not the building and serialising of the answer.
     session.commit()
-    out = SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=run.id, results=results,
+    out = SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=search_id, results=results,
                     stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
     # Serialised here, on the request's thread: returned as a model, FastAPI would validate it again on
     # another thread hop and serialise it on the event loop (response_model still documents it).
