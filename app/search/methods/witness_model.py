@@ -805,33 +805,39 @@ class WitnessModel(Method):
             if personal.any():
                 values[personal] = self._personal(gallery, cache, key, given, slots[personal], col)
             ll[key] = values
+        # What does not depend on the row, once per attribute; per row only the record and its ratio.
+        per_key = []
+        for key, given in answers.items():
+            shown = [GENDER_LABELS[int(a) - 1] if key == "gender" else (int(a) if key != "height_cm" else a)
+                     for a, _c, _s in given]
+            confidence = (CONFIDENCE_LABELS[given[0][2]] if len(given) == 1
+                          else [CONFIDENCE_LABELS[s] for _a, _c, s in given])
+            window = key in ("age", "height_cm")  # within the thesis's +-5 year / +-5 cm window
+            per_key.append((key, shown, shown[0] if len(shown) == 1 else shown, confidence, window,
+                            [float(a) for a in shown] if window else None, (ll[key] - terms[key][1]).tolist()))
+        not_used = {k: "unknown or not trusted" for k in ATTRIBUTE_KEYS if k not in answers}
+        posterior = log_posterior.tolist()
         out = []
         for i, row in enumerate(rows.tolist()):
             record = gallery.record(row)
             attributes: dict[str, Any] = {}
-            for key, given in answers.items():
+            for key, shown, answer, confidence, window, numbers, llr in per_key:
                 value = record[key]
-                shown = [GENDER_LABELS[int(a) - 1] if key == "gender" else (int(a) if key != "height_cm" else a)
-                         for a, _c, _s in given]
                 if value is None:
                     agrees = None
-                elif key in ("age", "height_cm"):  # within the thesis's +-5 year / +-5 cm window
-                    agrees = all(abs(float(value) - float(a)) <= 5.0 + 1e-3 for a in shown)
+                elif window:
+                    agrees = all(abs(float(value) - a) <= 5.0 + 1e-3 for a in numbers)
                 else:
                     agrees = all(a == value for a in shown)
-                attributes[key] = {
-                    "answer": shown[0] if len(shown) == 1 else shown, "record": value, "agrees": agrees,
-                    "llr": round(float(ll[key][i]) - terms[key][1], 4),
-                    "confidence": (CONFIDENCE_LABELS[given[0][2]] if len(given) == 1
-                                   else [CONFIDENCE_LABELS[s] for _a, _c, s in given]),
-                }
+                attributes[key] = {"answer": answer, "record": value, "agrees": agrees, "llr": round(llr[i], 4),
+                                   "confidence": confidence}
             out.append({
                 "contributions": attributes,
                 "agreed": [k for k, v in attributes.items() if v["agrees"] is True],
                 "disagreed": [k for k, v in attributes.items() if v["agrees"] is False],
-                "not_used": {k: "unknown or not trusted" for k in ATTRIBUTE_KEYS if k not in attributes},
+                "not_used": dict(not_used),
                 "llr_total": round(sum(v["llr"] for v in attributes.values()), 4),
-                "log_posterior": round(float(log_posterior[i]), 4),
+                "log_posterior": round(posterior[i], 4),
                 "personal_model": bool(personal[i]),
                 "training_views_of_person": int(self._view_counts[slots[i]]) if personal[i] else 0,
             })
