@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
+from typing import Any
 
 from sqlalchemy import Select, bindparam, func, select
 from sqlalchemy.orm import Session
@@ -85,13 +86,19 @@ def versions(session: Session, person_id: int) -> list[PersonVersion]:
                                 .order_by(PersonVersion.version)))
 
 
-# Built once: a search reads the photos of its 30 results on every request, and building and keying
-# the statement each time cost more than running it (FINDINGS.md B10).
+# Built once: a search reads the records and photos of its 30 results on every request, and building
+# and keying the statements each time cost more than running them (FINDINGS.md B10).
+_ROWS_BY_ID = select(Person.__table__).where(Person.__table__.c.id.in_(bindparam("ids", expanding=True)))
 _PHOTOS_OF = (select(PersonPhoto.id, PersonPhoto.person_id, PersonPhoto.content_type, PersonPhoto.width,
                      PersonPhoto.height, PersonPhoto.size_bytes)
               .where(PersonPhoto.person_id.in_(bindparam("person_ids", expanding=True)),
                      PersonPhoto.deleted_at.is_(None))
               .order_by(PersonPhoto.id))
+
+
+def rows_by_id(session: Session, person_ids: Sequence[int]) -> dict[int, Any]:
+    """The records of ``person_ids`` as plain rows (read only to be shown: cheaper than ORM objects)."""
+    return {row.id: row for row in session.execute(_ROWS_BY_ID, {"ids": list(person_ids)})}
 
 
 def photos(session: Session, person_ids: Sequence[int]) -> dict[int, list[PersonPhoto]]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import re
 from collections.abc import Iterable
+from functools import partial
 from typing import Any
 
 from sqlalchemy.orm import Session
@@ -41,32 +42,20 @@ def to_out(person: Person | Any, photos: Iterable[Any] = ()) -> PersonOut:
 
     Rows are read through their mapping: a search builds 30 of these, and attribute access on a row
     costs about six times a mapping lookup (FINDINGS.md B10)."""
-    values = person._mapping if hasattr(person, "_mapping") else _Attributes(person)
-    pid, age, height = values["id"], values["age"], values["height_cm"]
+    get = person._mapping.__getitem__ if hasattr(person, "_mapping") else partial(getattr, person)
+    pid, age, height = get("id"), get("age"), get("height_cm")
     return PersonOut(
-        id=pid, external_id=values["external_id"],
-        **{key: values[key] for key in vocab.ATTRIBUTE_KEYS},
+        id=pid, external_id=get("external_id"),
+        **{key: get(key) for key in vocab.ATTRIBUTE_KEYS},
         age_band=vocab.age_band(age) if age is not None else None,
         height_band=vocab.height_band(height) if height is not None else None,
-        notes=values["notes"], version=values["version"], created_at=values["created_at"],
-        created_by=values["created_by"], updated_at=values["updated_at"], updated_by=values["updated_by"],
-        deleted_at=values["deleted_at"],
+        notes=get("notes"), version=get("version"), created_at=get("created_at"),
+        created_by=get("created_by"), updated_at=get("updated_at"), updated_by=get("updated_by"),
+        deleted_at=get("deleted_at"),
         photos=[PhotoOut(id=p.id, content_type=p.content_type, width=p.width, height=p.height,
                          size_bytes=p.size_bytes, url=f"/api/persons/{pid}/photos/{p.id}")
                 for p in photos],
     )
-
-
-class _Attributes:
-    """``values[name]`` for an object's attributes (an ORM Person)."""
-
-    __slots__ = ("obj",)
-
-    def __init__(self, obj: Any):
-        self.obj = obj
-
-    def __getitem__(self, name: str) -> Any:
-        return getattr(self.obj, name)
 
 
 def create(session: Session, data: PersonCreate, actor: Actor, *, audit: bool = True) -> Person:

@@ -164,19 +164,10 @@ class Gallery:
 
     def record(self, index: int) -> dict[str, object]:
         """Row ``index`` back in vocabulary form (None = unknown)."""
-        g = int(self.gender[index])
-        out: dict[str, object] = {
-            "gender": GENDER_LABELS[g] if g >= 0 else None,
-            "age": int(self.age[index]) if self.age[index] >= 0 else None,
-            "height_cm": round(float(self.height[index]), 2) if np.isfinite(self.height[index]) else None,
-        }
-        for j, key in enumerate(FACIAL_KEYS):
-            code = int(self.codes[index, j])
-            out[key] = code if code > 0 else None
-        return out
+        return self.records([index])[0]
 
     def records(self, rows: Sequence[int] | np.ndarray) -> list[dict[str, object]]:
-        """``record`` of each of ``rows``, read column by column (for a page of results)."""
+        """Each of ``rows`` back in vocabulary form (None = unknown), read column by column."""
         rows = np.asarray(rows, dtype=np.int64)
         gender, age = self.gender[rows].tolist(), self.age[rows].tolist()
         height = self.height[rows]

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 from fastapi import APIRouter, Response
-from sqlalchemy import bindparam, insert, select
+from sqlalchemy import insert, select
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
@@ -17,7 +17,6 @@ from app.common.types import PathId
 from app.db import ReadSessionDep, SessionDep
 from app.errors import InvalidInput, NotFound, responses
 from app.persons import repository as persons
-from app.persons.models import Person
 from app.persons.service import to_out
 from app.search import service
 from app.search.methods import lineup_fillers
@@ -34,10 +33,7 @@ from app.search.schemas import (
 )
 
 router = APIRouter(prefix="/api", tags=["search"])
-# Built once (every search reads its results' records): building and keying it per request cost more
-# than running it (FINDINGS.md B10).
-_PERSONS_BY_ID = select(Person.__table__).where(Person.__table__.c.id.in_(bindparam("ids", expanding=True)))
-_STORE_RUN = insert(SearchRun.__table__)
+_STORE_RUN = insert(SearchRun.__table__)  # built once: every search stores one (FINDINGS.md B10)
 
 
 def _json(value: Any) -> Any:
@@ -66,8 +62,7 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
         raise InvalidInput(str(error)) from None
     ranking = outcome.ranking
     person_ids = [int(outcome.gallery.ids[i]) for i in ranking.indices]
-    # Plain rows, not ORM objects: 30 of them per search, read only to be shown.
-    rows = {r.id: r for r in reader.execute(_PERSONS_BY_ID, {"ids": person_ids})}
+    rows = persons.rows_by_id(reader, person_ids)
     photos = persons.photos(reader, person_ids)
     # The methods build explanations from plain Python types (their tests check it): no deep copy here.
     # model_construct: every part is already validated (PersonOut by to_out, plain JSON explanations).
@@ -168,7 +163,7 @@ def lineup(body: LineupIn, session: SessionDep, reader: ReadSessionDep, principa
                     ([body.description] if body.description is not None else body.descriptions or [])]
     rows = lineup_fillers(gallery, int(row), descriptions, body.n, model.method)
     ids = [int(gallery.ids[r]) for r in rows]
-    people = {p.id: p for p in reader.scalars(select(Person).where(Person.id.in_(ids + [body.suspect_person_id])))}
+    people = persons.rows_by_id(reader, ids + [body.suspect_person_id])
     photos = persons.photos(reader, list(people))
     record(session, principal.actor, "search.lineup", object_type="person", object_id=body.suspect_person_id,
            detail={"fillers": ids, "method": body.method})

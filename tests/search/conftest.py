@@ -48,3 +48,9 @@ def small_viewed_harsh() -> Simulation:
     """The first-principles simulator: far noisier witnesses, whose age and height often miss the
     query's +-5 year / +-5 cm window."""
     return Simulation(persons=120, train=5, test=1, condition="viewed", seed=314, params="first_principles")
+
+
+@pytest.fixture(scope="session")
+def small_viewed_labels_agree() -> Simulation:
+    """The first calibration (``calibrated_v1``): the expert's labels mostly are what witnesses see."""
+    return Simulation(persons=120, train=5, test=1, condition="viewed", seed=314, params="calibrated_v1")

@@ -6,7 +6,6 @@ from app.search.gallery import TrainingViews, encode_description
 from app.search.methods.query import QueryMethod
 from app.search.methods.roughset import RoughSetMethod, encode_views
 from app.search.methods.roughset import encode_description as rs_encode
-from tests.search.conftest import Simulation
 
 pytest.importorskip("app.roughset")
 
@@ -63,11 +62,11 @@ def test_beats_query_when_labels_are_not_what_witnesses_see(fitted, small_viewed
         assert small_viewed.hit_rate(fitted, k) > small_viewed.hit_rate(query, k)
 
 
-def test_query_wins_where_labels_agree_with_witnesses():
+def test_query_wins_where_labels_agree_with_witnesses(small_viewed_labels_agree):
     """The other side of the same coin (calibrated_v1: labels agree with what witnesses see): the query,
     which matches labels, ranks better at top-1; which of the thesis's methods wins is a property of
     the labels, not of either method."""
-    sim = Simulation(persons=120, train=5, test=1, condition="viewed", seed=314, params="calibrated_v1")
+    sim = small_viewed_labels_agree
     method = RoughSetMethod()
     method.fit(sim.gallery, sim.views)
     assert sim.hit_rate(QueryMethod(use_confidence=False), 1) > sim.hit_rate(method, 1)

@@ -818,8 +818,7 @@ class WitnessModel(Method):
         not_used = {k: "unknown or not trusted" for k in ATTRIBUTE_KEYS if k not in answers}
         posterior = log_posterior.tolist()
         out = []
-        for i, row in enumerate(rows.tolist()):
-            record = gallery.record(row)
+        for i, record in enumerate(gallery.records(rows)):
             attributes: dict[str, Any] = {}
             for key, shown, answer, confidence, window, numbers, llr in per_key:
                 value = record[key]
