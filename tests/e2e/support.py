@@ -156,7 +156,10 @@ def tab_to(page: Page, name: str | re.Pattern, limit: int = 60) -> None:
     pattern = name if isinstance(name, re.Pattern) else re.compile(re.escape(name))
     for _ in range(limit):
         page.keyboard.press("Tab")
-        text = page.evaluate("() => { const e = document.activeElement; if (!e) return ''; "
+        # Not the page itself: once Tab has passed the last element focus is on <body>, whose text
+        # holds every name on the page (a list still loading made this match and Enter do nothing).
+        text = page.evaluate("() => { const e = document.activeElement; "
+                             "if (!e || e === document.body || e === document.documentElement) return ''; "
                              "return e.getAttribute('aria-label') || (e.labels && e.labels[0] ? "
                              "e.labels[0].innerText : '') || e.innerText || e.value || '' }")
         if pattern.search((text or "").strip()):
