@@ -7,21 +7,26 @@ writes everything or nothing (imports are all-or-nothing by construction).
 from __future__ import annotations
 
 import fcntl
+import logging
 import os
 import sqlite3
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import AsyncIterator, Iterator
 from contextlib import contextmanager
 from functools import lru_cache
 from typing import Annotated
 
+import anyio
 from fastapi import Depends
 from sqlalchemy import Engine, MetaData, create_engine, event
-from sqlalchemy.exc import OperationalError
+from sqlalchemy.exc import DisconnectionError, OperationalError
 from sqlalchemy.orm import DeclarativeBase, Session, sessionmaker
+from starlette.concurrency import run_in_threadpool
 
 from app.config import get_settings
+
+log = logging.getLogger("app.db")
 
 NAMING_CONVENTION = {
     "ix": "ix_%(column_0_label)s",
@@ -94,6 +99,99 @@ def write_gate(path: str, timeout: float = 30.0) -> WriteGate:
         return _GATES.setdefault(os.path.abspath(path), WriteGate(os.path.abspath(path), timeout))
 
 
+class WalCheckpointer:
+    """Keeps a busy SQLite database's write-ahead log short, off the request path.
+
+    SQLite's own checkpoint runs inside the commit that crosses 1,000 pages, i.e. while the write gate
+    is held, and it is PASSIVE: it never resets the log while readers are on it. Under steady load some
+    reader always is, so the log only grew (FINDINGS.md B11: 48 -> 250 MB in 45 s of searches, and a
+    2 s stall on the first commit after a large import). A server process runs one of these instead:
+    every ``interval`` seconds, when the log is over ``limit_bytes``, it takes the write gate (writers
+    queue behind it as behind any writer) and runs a TRUNCATE checkpoint, which waits at most
+    ``reader_wait`` seconds for readers on older snapshots, copies the log into the database and
+    empties it. When readers do not finish in time it gives up and tries again later; nothing waits on it.
+    """
+
+    def __init__(self, path: str, gate: WriteGate, *, limit_bytes: int = 8 << 20, interval: float = 0.5,
+                 reader_wait: float = 0.1):
+        self.path, self.gate = path, gate
+        self.limit_bytes, self.interval, self.reader_wait = limit_bytes, interval, reader_wait
+        self.checkpoints = 0  # completed TRUNCATE checkpoints (tests and the log)
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    def start(self) -> WalCheckpointer:
+        self._thread = threading.Thread(target=self._run, name="wal-checkpoint", daemon=True)
+        self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=5)
+
+    def wal_bytes(self) -> int:
+        try:
+            return os.stat(self.path + "-wal").st_size
+        except FileNotFoundError:
+            return 0
+
+    def _run(self) -> None:
+        while not self._stop.wait(self.interval):
+            if self.wal_bytes() > self.limit_bytes:
+                try:
+                    self.checkpoint()
+                except Exception:  # noqa: BLE001 - a database gone or locked now is tried again next round
+                    log.warning("WAL checkpoint of %s failed", self.path, exc_info=True)
+
+    def checkpoint(self) -> bool:
+        """One TRUNCATE checkpoint; True when the log was emptied."""
+        connection = sqlite3.connect(self.path, timeout=self.reader_wait, isolation_level=None)
+        try:
+            # Most of the log is copied first without the gate (PASSIVE: blocks nobody), so the
+            # TRUNCATE under the gate has only the last commits left to copy.
+            connection.execute("PRAGMA wal_checkpoint(PASSIVE)").fetchone()
+            self.gate.acquire()
+            try:
+                busy, _, _ = connection.execute("PRAGMA wal_checkpoint(TRUNCATE)").fetchone()
+            finally:
+                self.gate.release()
+        finally:
+            connection.close()
+        if not busy:
+            self.checkpoints += 1
+        return not busy
+
+
+_CHECKPOINTERS: dict[str, WalCheckpointer] = {}
+
+
+def start_wal_checkpointer(url: str) -> WalCheckpointer | None:
+    """For a server process on a SQLite file: its connections leave checkpoints to a WalCheckpointer."""
+    path = _sqlite_path(url)
+    if path is None:
+        return None
+    gate = write_gate(path)
+    with _GATES_LOCK:
+        if path not in _CHECKPOINTERS:
+            _CHECKPOINTERS[path] = WalCheckpointer(path, gate).start()
+        return _CHECKPOINTERS[path]
+
+
+def stop_wal_checkpointer(checkpointer: WalCheckpointer) -> None:
+    checkpointer.stop()
+    with _GATES_LOCK:
+        _CHECKPOINTERS.pop(checkpointer.path, None)
+
+
+def _sqlite_path(url: str) -> str | None:
+    """The absolute file path of a SQLite URL; None for PostgreSQL and in-memory databases."""
+    if not url.startswith("sqlite"):
+        return None
+    path = url.split("///", 1)[-1]
+    return os.path.abspath(path) if path and path != ":memory:" else None
+
+
 class GatedConnection(sqlite3.Connection):
     """A pysqlite connection that gives the write gate back when its transaction ends."""
 
@@ -148,6 +246,8 @@ def make_engine(url: str) -> Engine:
             cursor.execute("PRAGMA foreign_keys=ON")
             cursor.execute("PRAGMA busy_timeout=30000")
             cursor.execute("PRAGMA synchronous=NORMAL")
+            if gate is not None and gate.path.removesuffix(".write-lock") in _CHECKPOINTERS:
+                cursor.execute("PRAGMA wal_autocheckpoint=0")  # the process's WalCheckpointer does it
             if get_settings().sqlite_max_page_count:
                 cursor.execute(f"PRAGMA max_page_count={int(get_settings().sqlite_max_page_count)}")
             cursor.close()
@@ -172,11 +272,39 @@ def make_engine(url: str) -> Engine:
                 raise
 
         return engine
-    # pre_ping: a restarted PostgreSQL costs the next request one reconnect, not an error.
     settings = get_settings()
-    return create_engine(url, pool_pre_ping=True, pool_size=2 * settings.request_threads, max_overflow=8,
-                         pool_timeout=10,
-                         connect_args={"options": f"-c lock_timeout={int(settings.db_lock_timeout_ms)}"})
+    engine = create_engine(url, pool_size=2 * settings.request_threads, max_overflow=8, pool_timeout=10,
+                           connect_args={"options": f"-c lock_timeout={int(settings.db_lock_timeout_ms)}"})
+    _ping_after_idle(engine)
+    return engine
+
+
+PING_AFTER_IDLE_SECONDS = 5.0
+
+
+def _ping_after_idle(engine: Engine) -> None:
+    """A pooled PostgreSQL connection idle for a while is tested before use, and replaced if dead.
+
+    So a database restarted while the service was quiet costs the next request a reconnect, not a 503.
+    SQLAlchemy's pool_pre_ping did this on every checkout: a round trip per session, two per request
+    (FINDINGS.md B11). A connection in steady use needs none: when the database goes away under load,
+    the failed statement invalidates the pool and the request answers 503 (tests/faults)."""
+
+    @event.listens_for(engine, "checkin")
+    def _idle_from(_dbapi_connection, record):  # noqa: ANN001
+        record.info["idle_since"] = time.monotonic()
+
+    @event.listens_for(engine, "checkout")
+    def _ping(dbapi_connection, record, _proxy):  # noqa: ANN001
+        idle_since = record.info.get("idle_since")
+        if idle_since is None or time.monotonic() - idle_since < PING_AFTER_IDLE_SECONDS:
+            return
+        try:
+            dbapi_connection.execute("SELECT 1")
+            if not dbapi_connection.autocommit:
+                dbapi_connection.rollback()
+        except Exception as error:
+            raise DisconnectionError(f"idle connection is dead: {error}") from error
 
 
 @lru_cache
@@ -191,30 +319,60 @@ def get_sessionmaker() -> sessionmaker[Session]:
 
 @lru_cache
 def get_read_sessionmaker() -> sessionmaker[Session]:
-    """Sessions for reading only: on SQLite they begin DEFERRED and never wait for, or block, writers."""
-    return sessionmaker(bind=get_engine().execution_options(read_only=True), expire_on_commit=False,
-                        autoflush=False)
+    """Sessions for reading only: on SQLite they begin DEFERRED and never wait for, or block, writers.
+
+    On PostgreSQL they run in autocommit: under READ COMMITTED every statement takes its own snapshot
+    even inside a transaction, so BEGIN and ROLLBACK would only add two round trips (FINDINGS.md B11)."""
+    engine = get_engine()
+    options = {"read_only": True}
+    if engine.dialect.name == "postgresql":
+        options["isolation_level"] = "AUTOCOMMIT"
+    return sessionmaker(bind=engine.execution_options(**options), expire_on_commit=False, autoflush=False)
 
 
-def get_read_session() -> Iterator[Session]:
+# The request-scoped sessions are async dependencies: creating a Session does no I/O, so it is done on
+# the event loop, and so is closing one that holds no connection. Only ending a transaction goes to a
+# worker thread, shielded so that a client hanging up cannot leave a transaction open. Sync generator
+# dependencies cost two thread hops each, four per request for the two sessions (FINDINGS.md B11).
+
+def _end(session: Session, commit: bool) -> None:
+    try:
+        if commit:
+            session.commit()
+        else:
+            session.rollback()
+    finally:
+        session.close()
+
+
+def _holds_work(session: Session) -> bool:
+    return session.in_transaction() or bool(session.new or session.dirty or session.deleted)
+
+
+async def _finish(session: Session, commit: bool) -> None:
+    if not _holds_work(session):
+        session.close()
+        return
+    with anyio.CancelScope(shield=True):
+        await run_in_threadpool(_end, session, commit)
+
+
+async def get_read_session() -> AsyncIterator[Session]:
     session = get_read_sessionmaker()()
     try:
         yield session
     finally:
-        session.rollback()
-        session.close()
+        await _finish(session, commit=False)
 
 
-def get_session() -> Iterator[Session]:
+async def get_session() -> AsyncIterator[Session]:
     session = get_sessionmaker()()
     try:
         yield session
-        session.commit()
     except BaseException:
-        session.rollback()
+        await _finish(session, commit=False)
         raise
-    finally:
-        session.close()
+    await _finish(session, commit=True)
 
 
 @contextmanager

@@ -113,9 +113,11 @@ def create_app() -> FastAPI:
         # Bound the request threads so the database pool (2 per thread) can never be exhausted.
         import anyio.to_thread
 
+        from app.db import start_wal_checkpointer, stop_wal_checkpointer
         from app.jobs.runner import start_embedded_worker, stop_embedded_worker
 
         anyio.to_thread.current_default_thread_limiter().total_tokens = settings.request_threads
+        checkpointer = start_wal_checkpointer(settings.database_url)
         consumer = start_embedded_worker() if settings.embedded_worker else None
         if settings.warm_up:
             from app.db import get_read_sessionmaker
@@ -128,6 +130,8 @@ def create_app() -> FastAPI:
         finally:
             if consumer is not None:
                 stop_embedded_worker(consumer)
+            if checkpointer is not None:
+                stop_wal_checkpointer(checkpointer)
 
     app = FastAPI(
         title="Eyewitness identification service",

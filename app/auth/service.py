@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import secrets
+from collections import namedtuple
 from datetime import timedelta
 from typing import Any
 
@@ -114,9 +115,14 @@ def login(session: Session, username: str, password: str, client_ip: str, user_a
     return token, user
 
 
-# Built once: every request authenticates (FINDINGS.md B10).
-_TOKEN_BY_HASH = select(AuthToken.__table__).where(AuthToken.token_hash == bindparam("digest"))
-_USER_BY_ID = select(User.__table__).where(User.id == bindparam("user_id"))
+# Built once: every request authenticates (FINDINGS.md B10). One read for the session and its account
+# (B11: on PostgreSQL each statement is a round trip); the row is split into the two records.
+_TokenRow = namedtuple("_TokenRow", [c.name for c in AuthToken.__table__.columns])  # type: ignore[misc]
+_UserRow = namedtuple("_UserRow", [c.name for c in User.__table__.columns])  # type: ignore[misc]
+_SESSION_BY_HASH = (select(*AuthToken.__table__.columns, *User.__table__.columns)
+                    .select_from(AuthToken.__table__.outerjoin(User.__table__, User.id == AuthToken.user_id))
+                    .where(AuthToken.token_hash == bindparam("digest")))
+_TOKEN_COLUMNS = len(_TokenRow._fields)
 
 
 def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
@@ -126,7 +132,8 @@ def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
     settings = get_settings()
     now = utcnow()
     # Plain rows (every request authenticates: ORM objects cost more than the two indexed reads).
-    row = session.execute(_TOKEN_BY_HASH, {"digest": token_digest(token)}).first()
+    both = session.execute(_SESSION_BY_HASH, {"digest": token_digest(token)}).first()
+    row = None if both is None else _TokenRow._make(both[:_TOKEN_COLUMNS])
     if row is None or row.revoked_at is not None:
         raise Unauthorized("This session is not valid (logged out or never issued). Log in again.")
     if row.expires_at <= now:
@@ -134,7 +141,7 @@ def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
     if row.last_used_at + timedelta(minutes=settings.token_idle_minutes) <= now:
         raise Unauthorized(f"This session was idle for more than {settings.token_idle_minutes} minutes. "
                            "Log in again.")
-    user = session.execute(_USER_BY_ID, {"user_id": row.user_id}).first()
+    user = None if both[_TOKEN_COLUMNS] is None else _UserRow._make(both[_TOKEN_COLUMNS:])  # type: ignore[index]
     if user is None or not user.is_active:
         raise Unauthorized("This account is disabled; ask an administrator.")
     return user, row, now - row.last_used_at >= _TOUCH_EVERY

@@ -71,6 +71,10 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
                for rank, (pid, score, explanation) in enumerate(zip(person_ids, ranking.scores,
                                                                     ranking.explanations, strict=True), start=1)
                if pid in rows]
+    # Every read is done: end the read snapshot before queueing for the write turn, so no search holds
+    # an old snapshot while it waits (a SQLite checkpoint waits for those, FINDINGS.md B11).
+    if reader is not session:  # (tests give both the one session of their transaction)
+        reader.rollback()
     for model in service.ENGINE.drain_trainings():
         session.add(ModelVersion(method=model.method.name, views_version=model.views_stamp[0],
                                  persons_version=model.persons_stamp[0], n_views=model.n_views,
