@@ -35,7 +35,7 @@ class Settings(BaseSettings):
     # Requests run in a thread pool of this size; the database pool holds two connections per thread
     # (a request may hold its read session while its write session asks for one), so it cannot starve.
     request_threads: int = 16
-    serve_workers: int = 1  # uvicorn processes for `serve` (searches are CPU-bound: one per core)
+    serve_workers: int = 1  # uvicorn processes for `serve`; under load, cores + 1 (FINDINGS.md B11)
     # uvicorn's per-request access log line (the audit trail records searches and views either way);
     # off where a reverse proxy keeps the access log.
     access_log: bool = True

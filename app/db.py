@@ -104,12 +104,13 @@ class WalCheckpointer:
 
     SQLite's own checkpoint runs inside the commit that crosses 1,000 pages, i.e. while the write gate
     is held, and it is PASSIVE: it never resets the log while readers are on it. Under steady load some
-    reader always is, so the log only grew (FINDINGS.md B11: 48 -> 250 MB in 45 s of searches, and a
-    2 s stall on the first commit after a large import). A server process runs one of these instead:
-    every ``interval`` seconds, when the log is over ``limit_bytes``, it takes the write gate (writers
-    queue behind it as behind any writer) and runs a TRUNCATE checkpoint, which waits at most
-    ``reader_wait`` seconds for readers on older snapshots, copies the log into the database and
-    empties it. When readers do not finish in time it gives up and tries again later; nothing waits on it.
+    reader always is, so the log only grew (FINDINGS.md B11: 48 -> 250 MB in 45 s of searches). A
+    server process runs one of these instead, and its connections turn SQLite's off. Every
+    ``interval`` seconds, when the log is over ``limit_bytes``, it copies what it can without blocking
+    anyone (PASSIVE), then takes the write gate (writers queue behind it as behind any writer) and
+    runs a TRUNCATE checkpoint: that waits at most ``reader_wait`` seconds for readers on older
+    snapshots, copies the rest of the log into the database and empties it. When those readers do not
+    finish in time it gives up until the next round; nothing waits on it.
     """
 
     def __init__(self, path: str, gate: WriteGate, *, limit_bytes: int = 8 << 20, interval: float = 0.5,

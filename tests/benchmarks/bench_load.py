@@ -32,7 +32,8 @@ embedded worker off; started one after the other, see FINDINGS.md B3):
   is probed; passes when every POST answers 202, every probe answers, and each job is done once.
 
 Goals (issue "Proof under load"): >= 200 searches/s and p99 <= 250 ms for the mix on this 2-core
-machine, zero errors; every sketch job done exactly once.
+machine, zero errors; every sketch job done exactly once. The server runs `serve --workers N`, N = cores + 1
+by default (--serve-workers).
 
 Run: python tests/benchmarks/bench_load.py [--databases sqlite postgres] [--persons 100000]
      [--duration 30] [--concurrency 8] [--jobs 12] [--burst 12] [--client auto|wrk|python] [--json out.json]
@@ -399,7 +400,9 @@ class Config:
     job_timeout: float = 600.0
     client: str = "auto"
     seed: int = 2024
-    serve_workers: int = 1  # server processes (`serve --workers`); searches are CPU-bound
+    # server processes (`serve --workers`): one per core plus one, so a core is not idle while a process
+    # waits for its write turn or the database (FINDINGS.md B11: 2 -> 3 on 2 cores, 166 -> 212/s on SQLite)
+    serve_workers: int = (os.cpu_count() or 1) + 1
 
 
 def _count_audit(d: Deployment, action: str) -> int:
@@ -500,6 +503,10 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
                                       duration=config.duration, **common)
         audited = _count_audit(d, "search.run") - audited_before
         out["search_mix_audited"] = audited
+        if database == "sqlite":  # kept short by the server's WAL checkpointer (FINDINGS.md B11)
+            wal = d.tmp / "load.db-wal"
+            out["wal_mb_after_mix"] = wal.stat().st_size / 1e6 if wal.exists() else 0.0
+            log(f"[{database}] write-ahead log after the mix: {out['wal_mb_after_mix']:.1f} MB")
         if config.method_duration > 0:
             for method in METHODS:
                 runs[method] = run_load(method, d.base, officer, search_items(bodies, method),
@@ -607,8 +614,8 @@ def report(results: list[dict[str, Any]]) -> str:
             cpu = {k: runs[k]["server_cpu_cores"] / runs[k]["per_second"] * 1000 for k in ("health", "search_mix")}
             lines.append(f"search cost: the mix answers {health['per_second'] / mix['per_second']:.1f}x fewer "
                          f"requests/s than health; server CPU {cpu['search_mix']:.1f} ms per search vs "
-                         f"{cpu['health']:.2f} ms per health check; at one core per server process that caps "
-                         f"this server at ~{1000 / cpu['search_mix']:.0f} searches/s")
+                         f"{cpu['health']:.2f} ms per health check; all {os.cpu_count()} cores on the server "
+                         f"alone would cap it at ~{os.cpu_count() * 1000 / cpu['search_mix']:.0f} searches/s")
         if "sketches" in r:
             s = r["sketches"]
             lines.append(f"sketches: {s['jobs']} jobs queued (paced) in {s['queued_in_s']:.2f} s, "

@@ -1,8 +1,8 @@
 """A server process keeps SQLite's write-ahead log short (app.db.WalCheckpointer).
 
 Before it, SQLite's own PASSIVE checkpoint ran inside commits and never reset the log while readers
-were on it: under the load test's steady searches the log grew from 48 to 250 MB in 45 s, and the
-first commit after a large import stalled writers for about 2 s (FINDINGS.md B11).
+were on it: under the load test's steady searches the log grew from 48 to 250 MB in 45 s
+(FINDINGS.md B11).
 """
 
 from __future__ import annotations
