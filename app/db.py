@@ -169,7 +169,7 @@ _CHECKPOINTERS: dict[str, WalCheckpointer] = {}
 
 def start_wal_checkpointer(url: str) -> WalCheckpointer | None:
     """For a server process on a SQLite file: its connections leave checkpoints to a WalCheckpointer."""
-    path = _sqlite_path(url)
+    path = sqlite_path(url)
     if path is None:
         return None
     gate = write_gate(path)
@@ -185,11 +185,11 @@ def stop_wal_checkpointer(checkpointer: WalCheckpointer) -> None:
         _CHECKPOINTERS.pop(checkpointer.path, None)
 
 
-def _sqlite_path(url: str) -> str | None:
+def sqlite_path(url: str) -> str | None:
     """The absolute file path of a SQLite URL; None for PostgreSQL and in-memory databases."""
-    if not url.startswith("sqlite"):
+    if not url.startswith("sqlite") or "///" not in url:
         return None
-    path = url.split("///", 1)[-1]
+    path = url.split("///", 1)[1]
     return os.path.abspath(path) if path and path != ":memory:" else None
 
 
@@ -225,9 +225,9 @@ class GatedConnection(sqlite3.Connection):
 
 def make_engine(url: str) -> Engine:
     if url.startswith("sqlite"):
-        path = url.split("///", 1)[-1]
+        path = sqlite_path(url)
         gate = None
-        if path and path != ":memory:":
+        if path is not None:
             from pathlib import Path
 
             Path(path).parent.mkdir(parents=True, exist_ok=True)
@@ -247,7 +247,7 @@ def make_engine(url: str) -> Engine:
             cursor.execute("PRAGMA foreign_keys=ON")
             cursor.execute("PRAGMA busy_timeout=30000")
             cursor.execute("PRAGMA synchronous=NORMAL")
-            if gate is not None and gate.path.removesuffix(".write-lock") in _CHECKPOINTERS:
+            if path in _CHECKPOINTERS:
                 cursor.execute("PRAGMA wal_autocheckpoint=0")  # the process's WalCheckpointer does it
             if get_settings().sqlite_max_page_count:
                 cursor.execute(f"PRAGMA max_page_count={int(get_settings().sqlite_max_page_count)}")

@@ -131,7 +131,7 @@ def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
     Both are read-only rows with the columns of User and AuthToken as attributes."""
     settings = get_settings()
     now = utcnow()
-    # Plain rows (every request authenticates: ORM objects cost more than the two indexed reads).
+    # Plain rows (every request authenticates: ORM objects cost more than the indexed read itself).
     both = session.execute(_SESSION_BY_HASH, {"digest": token_digest(token)}).first()
     row = None if both is None else _TokenRow._make(both[:_TOKEN_COLUMNS])
     if row is None or row.revoked_at is not None:

@@ -11,6 +11,7 @@ from functools import lru_cache
 from huey import Huey, PostgresHuey, SqliteHuey
 
 from app.config import get_settings
+from app.db import sqlite_path
 
 
 @lru_cache
@@ -18,11 +19,8 @@ def get_huey() -> Huey:
     settings = get_settings()
     url = settings.huey_url or settings.database_url
     if url.startswith("sqlite"):
-        path = url.split("///", 1)[-1]
-        if not path or path == ":memory:":
-            path = str(settings.data_dir / "huey.db")
-        else:
-            path = path.rsplit(".", 1)[0] + ".huey.db"
+        path = sqlite_path(url)
+        path = str(settings.data_dir / "huey.db") if path is None else path.rsplit(".", 1)[0] + ".huey.db"
         settings.data_dir.mkdir(parents=True, exist_ok=True)
         return SqliteHuey(name="eyewitness", filename=path, utc=True)
     dsn = url.replace("postgresql+psycopg://", "postgresql://", 1)
