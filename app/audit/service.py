@@ -11,13 +11,15 @@ import hashlib
 import json
 from dataclasses import dataclass
 from datetime import datetime
+from functools import cache
 from types import SimpleNamespace
 from typing import Any
 
-from sqlalchemy import insert, select, text
+from sqlalchemy import Dialect, Insert, Table, bindparam, insert, select, text
 from sqlalchemy.orm import Session
 
 from app.audit.models import AuditEvent
+from app.common.direct import raise_as_sqlalchemy
 from app.common.types import utcnow
 
 GENESIS = "0" * 64
@@ -57,6 +59,24 @@ def compute_hash(event: AuditEvent | SimpleNamespace) -> str:
     return hashlib.sha256(_canonical(event)).hexdigest()
 
 
+def _event(actor: Actor | None, action: str, object_type: str, object_id: str | int, outcome: str,
+           detail: dict[str, Any] | None, prev: str | None) -> SimpleNamespace:
+    event = SimpleNamespace(
+        at=utcnow(),
+        user_id=actor.user_id if actor else None,
+        username=actor.username if actor else "",
+        action=action,
+        object_type=object_type,
+        object_id=str(object_id),
+        outcome=outcome,
+        client_ip=actor.client_ip if actor else "",
+        detail=json.loads(json.dumps(detail or {}, default=str)),
+        prev_hash=prev or GENESIS,
+    )
+    event.hash = compute_hash(event)  # type: ignore[arg-type]
+    return event
+
+
 def record(
     session: Session,
     actor: Actor | None,
@@ -74,21 +94,70 @@ def record(
     session.flush()
     if session.get_bind().dialect.name == "postgresql":
         session.execute(_CHAIN_LOCK_SQL, {"key": _CHAIN_LOCK})
-    prev = session.scalar(_LAST_HASH)
-    event = SimpleNamespace(
-        at=utcnow(),
-        user_id=actor.user_id if actor else None,
-        username=actor.username if actor else "",
-        action=action,
-        object_type=object_type,
-        object_id=str(object_id),
-        outcome=outcome,
-        client_ip=actor.client_ip if actor else "",
-        detail=json.loads(json.dumps(detail or {}, default=str)),
-        prev_hash=prev or GENESIS,
-    )
-    event.hash = compute_hash(event)  # type: ignore[arg-type]
+    event = _event(actor, action, object_type, object_id, outcome, detail, session.scalar(_LAST_HASH))
     session.execute(_APPEND, vars(event))
+
+
+def commit_insert(session: Session, table: Table, values: dict[str, Any], actor: Actor | None, action: str, *,
+                  object_type: str, detail: dict[str, Any] | None = None) -> int:
+    """Inserts one row into ``table`` (``values`` gives every column but the id), appends the audit event
+    naming it (its new id as object_id) and commits: how a search stores its run.
+
+    On PostgreSQL this is two round trips instead of six (FINDINGS.md B12), through psycopg's pipeline
+    mode: BEGIN, the INSERT, the chain lock and the chain-head read go together, then the event's INSERT
+    and COMMIT. The head is still read under the lock: the server runs pipelined statements one after
+    the other, and under READ COMMITTED each statement takes its snapshot when it starts."""
+    if session.get_bind().dialect.name != "postgresql":
+        row_id = session.execute(_insert_into(table), values).inserted_primary_key[0]
+        record(session, actor, action, object_type=object_type, object_id=row_id, detail=detail)
+        session.commit()
+        return row_id
+    session.flush()  # what the session holds pending goes first, as with record()
+    connection = session.connection()
+    # Inside a test's transaction the session's commit only releases a savepoint: leave it to the session.
+    own_commit = not connection.in_nested_transaction()
+    raw = connection.connection.driver_connection
+    run_sql, run_params = _pg_statement(connection.dialect, table, values, returning=True)
+    try:
+        with raw.pipeline():
+            inserted = raw.execute(run_sql, run_params)
+            raw.execute(_PG_CHAIN_LOCK, (_CHAIN_LOCK,))
+            head = raw.execute(_PG_LAST_HASH)
+            row_id = inserted.fetchone()[0]  # waits for the first round trip
+            last = head.fetchone()
+            event = _event(actor, action, object_type, row_id, "ok", detail, last[0] if last else None)
+            raw.execute(*_pg_statement(connection.dialect, AuditEvent.__table__, vars(event)))
+            if own_commit:
+                raw.commit()  # sends COMMIT with the event and waits: the second round trip
+    except raw.Error as error:
+        raise_as_sqlalchemy(connection, error, run_sql, run_params)
+    session.commit()  # nothing left to send when the pipeline committed
+    return row_id
+
+
+@cache
+def _insert_into(table: Table) -> Insert:
+    return insert(table)  # built once per table (FINDINGS.md B10)
+
+
+_PG_CHAIN_LOCK = "SELECT pg_advisory_xact_lock(%s)"
+_PG_LAST_HASH = "SELECT hash FROM audit_events ORDER BY id DESC LIMIT 1"
+_PG_SQL: dict[tuple[str, tuple[str, ...], bool], tuple[str, dict[str, Any]]] = {}
+
+
+def _pg_statement(dialect: Dialect, table: Table, values: dict[str, Any], *,
+                  returning: bool = False) -> tuple[str, dict[str, Any]]:
+    """An INSERT of ``values`` into ``table`` as psycopg SQL (compiled once per column set) and its
+    parameters, each converted by its column's type as SQLAlchemy would (JSONB, UTC datetimes)."""
+    key = (table.name, tuple(values), returning)
+    if key not in _PG_SQL:
+        stmt = insert(table).values({name: bindparam(name, type_=table.c[name].type) for name in values})
+        if returning:
+            stmt = stmt.returning(table.c.id)
+        processors = {name: table.c[name].type.dialect_impl(dialect).bind_processor(dialect) for name in values}
+        _PG_SQL[key] = (str(stmt.compile(dialect=dialect)), {k: p for k, p in processors.items() if p})
+    sql, processors = _PG_SQL[key]
+    return sql, {name: processors[name](value) if name in processors else value for name, value in values.items()}
 
 
 @dataclass

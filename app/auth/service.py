@@ -15,6 +15,7 @@ from sqlalchemy.orm import Session
 
 from app.audit.service import Actor, record
 from app.auth.models import ROLES, AuthToken, User
+from app.common.direct import DirectStatement
 from app.common.types import utcnow
 from app.config import get_settings
 from app.errors import Conflict, InvalidInput, Locked, NotFound, Unauthorized
@@ -119,9 +120,10 @@ def login(session: Session, username: str, password: str, client_ip: str, user_a
 # (B11: on PostgreSQL each statement is a round trip); the row is split into the two records.
 _TokenRow = namedtuple("_TokenRow", [c.name for c in AuthToken.__table__.columns])  # type: ignore[misc]
 _UserRow = namedtuple("_UserRow", [c.name for c in User.__table__.columns])  # type: ignore[misc]
-_SESSION_BY_HASH = (select(*AuthToken.__table__.columns, *User.__table__.columns)
-                    .select_from(AuthToken.__table__.outerjoin(User.__table__, User.id == AuthToken.user_id))
-                    .where(AuthToken.token_hash == bindparam("digest")))
+_SESSION_BY_HASH = DirectStatement(
+    select(*AuthToken.__table__.columns, *User.__table__.columns)
+    .select_from(AuthToken.__table__.outerjoin(User.__table__, User.id == AuthToken.user_id))
+    .where(AuthToken.token_hash == bindparam("digest")))
 _TOKEN_COLUMNS = len(_TokenRow._fields)
 
 
@@ -132,7 +134,8 @@ def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
     settings = get_settings()
     now = utcnow()
     # Plain rows (every request authenticates: ORM objects cost more than the indexed read itself).
-    both = session.execute(_SESSION_BY_HASH, {"digest": token_digest(token)}).first()
+    found = _SESSION_BY_HASH.rows(session, {"digest": token_digest(token)})
+    both = found[0] if found else None
     row = None if both is None else _TokenRow._make(both[:_TOKEN_COLUMNS])
     if row is None or row.revoked_at is not None:
         raise Unauthorized("This session is not valid (logged out or never issued). Log in again.")

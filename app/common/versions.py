@@ -7,6 +7,7 @@ import secrets
 from sqlalchemy import select, update
 from sqlalchemy.orm import Session
 
+from app.common.direct import DirectStatement
 from app.persons.models import DataVersion
 
 PERSONS = "persons"
@@ -35,11 +36,13 @@ def current(session: Session, name: str) -> tuple[int, str]:
     return (row[0], row[1]) if row else (0, "")
 
 
-_ALL = select(DataVersion.name, DataVersion.version, DataVersion.stamp)  # read by every search
+# Read by every search, so run directly (FINDINGS.md B12).
+_ALL = DirectStatement(select(DataVersion.__table__.c.name, DataVersion.__table__.c.version,
+                              DataVersion.__table__.c.stamp))
 
 
 def current_all(session: Session) -> dict[str, tuple[int, str]]:
     """Every dataset's (counter, stamp) in one read; (0, "") for one not yet changed."""
-    rows = session.execute(_ALL).all()
+    rows = _ALL.rows(session)
     found = {name: (version, stamp) for name, version, stamp in rows}
     return {name: found.get(name, (0, "")) for name in (PERSONS, VIEWS)}

@@ -5,9 +5,10 @@ from __future__ import annotations
 from collections.abc import Iterator, Sequence
 from typing import Any
 
-from sqlalchemy import Select, bindparam, func, select
+from sqlalchemy import Select, func, select
 from sqlalchemy.orm import Session
 
+from app.common.direct import DirectStatement, in_ids
 from app.persons.models import Person, PersonPhoto, PersonVersion
 
 
@@ -86,26 +87,28 @@ def versions(session: Session, person_id: int) -> list[PersonVersion]:
                                 .order_by(PersonVersion.version)))
 
 
-# Built once: a search reads the records and photos of its 30 results on every request, and building
-# and keying the statements each time cost more than running them (FINDINGS.md B10).
-_ROWS_BY_ID = select(Person.__table__).where(Person.__table__.c.id.in_(bindparam("ids", expanding=True)))
-_PHOTOS_OF = (select(PersonPhoto.id, PersonPhoto.person_id, PersonPhoto.content_type, PersonPhoto.width,
-                     PersonPhoto.height, PersonPhoto.size_bytes)
-              .where(PersonPhoto.person_id.in_(bindparam("person_ids", expanding=True)),
-                     PersonPhoto.deleted_at.is_(None))
-              .order_by(PersonPhoto.id))
+# Built once and run directly: a search reads the records and photos of its 30 results on every request,
+# and SQLAlchemy's building, keying and executing of the statements cost more than running them
+# (FINDINGS.md B10, B12).
+_PERSONS, _PHOTOS = Person.__table__, PersonPhoto.__table__
+_ROWS_BY_ID = DirectStatement(select(_PERSONS).where(in_ids(_PERSONS.c.id, "ids")))
+_PHOTOS_OF = DirectStatement(
+    select(_PHOTOS.c.id, _PHOTOS.c.person_id, _PHOTOS.c.content_type, _PHOTOS.c.width, _PHOTOS.c.height,
+           _PHOTOS.c.size_bytes)
+    .where(in_ids(_PHOTOS.c.person_id, "person_ids"), _PHOTOS.c.deleted_at.is_(None))
+    .order_by(_PHOTOS.c.id))
 
 
 def rows_by_id(session: Session, person_ids: Sequence[int]) -> dict[int, Any]:
-    """The records of ``person_ids`` as plain rows (read only to be shown: cheaper than ORM objects)."""
-    return {row.id: row for row in session.execute(_ROWS_BY_ID, {"ids": list(person_ids)})}
+    """The records of ``person_ids`` as named tuples (read only to be shown: cheaper than ORM objects)."""
+    return {row.id: row for row in _ROWS_BY_ID.rows(session, {"ids": person_ids})}
 
 
 def photos(session: Session, person_ids: Sequence[int]) -> dict[int, list[PersonPhoto]]:
     out: dict[int, list[PersonPhoto]] = {pid: [] for pid in person_ids}
     if not person_ids:
         return out
-    for row in session.execute(_PHOTOS_OF, {"person_ids": list(person_ids)}):
+    for row in _PHOTOS_OF.rows(session, {"person_ids": person_ids}):
         out[row.person_id].append(row)  # type: ignore[arg-type]
     return out
 

@@ -38,10 +38,11 @@ def _history(session: Session, person: Person, change: str, actor: Actor, reason
 
 
 def to_out(person: Person | Any, photos: Iterable[Any] = ()) -> PersonOut:
-    """A stored record as the API shows it: an ORM object, or a plain row of the persons table.
+    """A stored record as the API shows it: an ORM object, a named tuple of the persons table's columns
+    (app.common.direct), or a SQLAlchemy row of them.
 
-    Rows are read through their mapping: a search builds 30 of these, and attribute access on a row
-    costs about six times a mapping lookup (FINDINGS.md B10)."""
+    A SQLAlchemy row is read through its mapping: attribute access on one costs about six times a
+    mapping lookup (FINDINGS.md B10)."""
     get = person._mapping.__getitem__ if hasattr(person, "_mapping") else partial(getattr, person)
     pid, age, height = get("id"), get("age"), get("height_cm")
     return PersonOut(

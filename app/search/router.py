@@ -6,14 +6,14 @@ from typing import Any
 
 import numpy as np
 from fastapi import APIRouter, Response
-from sqlalchemy import insert, select
+from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
-from app.audit.service import record
+from app.audit.service import commit_insert, record
 from app.auth.deps import Officer, Principal
 from app.cases import service as cases
-from app.common.types import PathId
+from app.common.types import PathId, utcnow
 from app.db import ReadSessionDep, SessionDep
 from app.errors import InvalidInput, NotFound, responses
 from app.persons import repository as persons
@@ -33,7 +33,6 @@ from app.search.schemas import (
 )
 
 router = APIRouter(prefix="/api", tags=["search"])
-_STORE_RUN = insert(SearchRun.__table__)  # built once: every search stores one (FINDINGS.md B10)
 
 
 def _json(value: Any) -> Any:
@@ -81,20 +80,17 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
                                  train_seconds=model.train_seconds))
     request = {"method": method, "descriptions": descriptions, "confidences": confidences, "conditions": conditions,
                "limit": limit, "trusted": trusted, "threshold": threshold}
-    # A plain INSERT, not an ORM object and a flush: the row is written once and never read back here.
-    search_id = session.execute(_STORE_RUN, {
+    search_id = commit_insert(session, SearchRun.__table__, {
         "case_id": case_id, "statement_ids": statement_ids, "method": method, "request": request,
         "results": [{"rank": r.rank, "person_id": r.person.id, "external_id": r.person.external_id,
                      "score": r.score} for r in results],
         "model_version": outcome.model.version, "created_by_id": principal.user.id,
-        "created_by": principal.user.username}).inserted_primary_key[0]
-    record(session, principal.actor, "search.run", object_type="search", object_id=search_id,
-           detail={"method": method, "descriptions": descriptions, "case_id": case_id,
-                   "statement_ids": statement_ids, "trusted": trusted, "threshold": threshold,
-                   "returned": [r.person.id for r in results]})
-    # The writes come last and commit here, so the write lock (SQLite) / audit-chain lock (PostgreSQL)
-    # covers two inserts and a commit, not the building and serialising of the answer.
-    session.commit()
+        "created_by": principal.user.username, "created_at": utcnow()},
+        principal.actor, "search.run", object_type="search",
+        detail={"method": method, "descriptions": descriptions, "case_id": case_id, "statement_ids": statement_ids,
+                "trusted": trusted, "threshold": threshold, "returned": [r.person.id for r in results]})
+    # The writes come last and commit in there, so the write lock (SQLite) / audit-chain lock
+    # (PostgreSQL) covers two inserts and a commit, not the building and serialising of the answer.
     out = SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=search_id, results=results,
                     stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
     # Serialised here, on the request's thread: returned as a model, FastAPI would validate it again on

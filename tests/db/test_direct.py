@@ -1,0 +1,71 @@
+"""app.common.direct: hot-path reads run on the DBAPI cursor give what SQLAlchemy gives.
+
+The persons, photos, change-counter and token reads of every search go through DirectStatement
+(FINDINGS.md B12). Checked here on the test database (SQLite, or PostgreSQL in CI's second run):
+the same rows and Python values as session.execute of the same statement, in_ids for any number of
+ids, and errors raised as SQLAlchemy raises them.
+"""
+
+from __future__ import annotations
+
+from datetime import UTC
+
+import pytest
+from sqlalchemy import bindparam, column, select, table
+from sqlalchemy.exc import DBAPIError
+
+from app.audit.service import Actor
+from app.auth.models import User
+from app.common.direct import DirectStatement, in_ids
+from app.persons import service as persons
+from app.persons.models import Person
+from app.persons.schemas import PersonCreate
+
+ACTOR = Actor(None, "tester")
+
+
+@pytest.fixture
+def people(db):
+    made = [persons.create(db, PersonCreate(external_id=f"D-{i}", gender="MF"[i % 2], age=20 + i, height_cm=150.5 + i,
+                                            face_type=1 + i % 3, notes=f"note {i}"), ACTOR, audit=False)
+            for i in range(5)]
+    db.flush()
+    return [p.id for p in made]
+
+
+def test_rows_equal_what_sqlalchemy_returns(db, people):
+    persons_table = Person.__table__
+    direct = DirectStatement(select(persons_table).where(in_ids(persons_table.c.id, "ids")))
+    expected = db.execute(select(persons_table).where(persons_table.c.id.in_(people))).all()
+    got = direct.rows(db, {"ids": people})
+    assert sorted(tuple(r) for r in got) == sorted(tuple(r) for r in expected)
+    first = next(r for r in got if r.id == people[0])
+    assert first.external_id == "D-0" and first.height_cm == 150.5 and first.notes == "note 0"
+    assert first.created_at.tzinfo is not None and first.created_at.utcoffset() == UTC.utcoffset(None)
+    assert first.deleted_at is None
+
+
+def test_in_ids_takes_any_number_of_ids(db, people):
+    persons_table = Person.__table__
+    direct = DirectStatement(select(persons_table.c.id).where(in_ids(persons_table.c.id, "ids")))
+    assert direct.rows(db, {"ids": []}) == []
+    assert direct.rows(db, {"ids": [10**9]}) == []
+    assert sorted(r.id for r in direct.rows(db, {"ids": people[:2] + people[:2]})) == sorted(people[:2])
+    many = list(range(10**8, 10**8 + 5000)) + [people[3]]  # more than SQLite's 999 bound parameters
+    assert [r.id for r in direct.rows(db, {"ids": many})] == [people[3]]
+
+
+def test_booleans_and_named_parameters(db, make_user):
+    user = make_user("admin")
+    users = User.__table__
+    direct = DirectStatement(select(users.c.username, users.c.is_active).where(users.c.username == bindparam("name")))
+    (row,) = direct.rows(db, {"name": user.username})
+    assert row.username == user.username and row.is_active is True  # SQLite stores 1; the type makes it True
+
+
+def test_a_database_error_is_raised_as_sqlalchemy_raises_it(db):
+    direct = DirectStatement(select(column("x")).select_from(table("no_such_table")))
+    with pytest.raises(DBAPIError) as raised:
+        direct.rows(db)
+    assert "no_such_table" in str(raised.value)
+    assert not raised.value.connection_invalidated
