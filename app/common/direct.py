@@ -27,7 +27,7 @@ from sqlalchemy.ext.compiler import compiles
 from sqlalchemy.orm import Session
 from sqlalchemy.sql import ColumnElement
 from sqlalchemy.sql.visitors import InternalTraversal
-from sqlalchemy.types import Boolean, TypeDecorator
+from sqlalchemy.types import NullType, TypeDecorator
 
 
 class IdList(TypeDecorator):
@@ -49,7 +49,9 @@ class in_ids(ColumnElement[bool]):  # noqa: N801 - used like a SQL function
     the statement is compiled (and on PostgreSQL prepared) once. ``= ANY(array)`` on PostgreSQL,
     ``IN (SELECT value FROM json_each(text))`` on SQLite."""
 
-    type = Boolean()
+    # Not Boolean: SQLite has no native boolean, so SQLAlchemy would compare the clause "= 1", and that
+    # hides the index from the planner (a full scan of persons per search, FINDINGS.md B12).
+    type = NullType()
     inherit_cache = True
     _traverse_internals = [("column", InternalTraversal.dp_clauseelement),
                            ("ids", InternalTraversal.dp_clauseelement)]
@@ -61,7 +63,8 @@ class in_ids(ColumnElement[bool]):  # noqa: N801 - used like a SQL function
 
 @compiles(in_ids)
 def _in_ids_default(element: in_ids, compiler, **kw) -> str:  # noqa: ANN001
-    return f"{compiler.process(element.column, **kw)} IN (SELECT value FROM json_each({compiler.process(element.ids, **kw)}))"
+    column, ids = compiler.process(element.column, **kw), compiler.process(element.ids, **kw)
+    return f"{column} IN (SELECT value FROM json_each({ids}))"
 
 
 @compiles(in_ids, "postgresql")

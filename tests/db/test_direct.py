@@ -11,7 +11,7 @@ from __future__ import annotations
 from datetime import UTC
 
 import pytest
-from sqlalchemy import bindparam, column, select, table
+from sqlalchemy import bindparam, column, select, table, text
 from sqlalchemy.exc import DBAPIError
 
 from app.audit.service import Actor
@@ -69,3 +69,20 @@ def test_a_database_error_is_raised_as_sqlalchemy_raises_it(db):
         direct.rows(db)
     assert "no_such_table" in str(raised.value)
     assert not raised.value.connection_invalidated
+
+
+def test_in_ids_is_an_index_lookup_not_a_scan(db):
+    """A boolean-typed clause was rendered "... = 1" on SQLite, which has no native boolean: that hid the
+    primary key from the planner, and every search scanned all persons (SQLite 223 -> 73 searches/s in
+    the load test until this was fixed, FINDINGS.md B12)."""
+    persons_table = Person.__table__
+    statement = select(persons_table.c.id).where(in_ids(persons_table.c.id, "ids"))
+    sql = str(statement.compile(dialect=db.get_bind().dialect))
+    assert sql.rstrip().endswith(")"), sql  # the clause itself, not compared with anything
+    connection = db.connection()
+    if connection.dialect.name == "sqlite":
+        plan = " ".join(str(row) for row in connection.exec_driver_sql("EXPLAIN QUERY PLAN " + sql, ("[1, 2]",)))
+    else:  # the test table is small enough for a scan to be cheapest: ask whether an index could serve
+        connection.execute(text("SET LOCAL enable_seqscan = off"))
+        plan = " ".join(r[0] for r in connection.exec_driver_sql("EXPLAIN " + sql, {"ids": [1, 2]}))
+    assert "SCAN persons" not in plan and "Seq Scan" not in plan, plan
