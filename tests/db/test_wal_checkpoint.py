@@ -108,7 +108,8 @@ def test_the_background_thread_keeps_the_log_under_its_limit(tmp_path):
         for _ in range(20):
             write(engine, 300)  # ~0.6 MB a commit, 12 MB in all
         deadline = time.monotonic() + 10
-        while checkpointer.wal_bytes() > 1 << 20 and time.monotonic() < deadline:
+        # Both: the log is emptied by the TRUNCATE a moment before the thread counts it.
+        while (checkpointer.wal_bytes() > 1 << 20 or checkpointer.checkpoints < 1) and time.monotonic() < deadline:
             time.sleep(0.05)
         assert checkpointer.wal_bytes() <= 1 << 20
         assert checkpointer.checkpoints >= 1
