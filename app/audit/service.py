@@ -15,11 +15,11 @@ from functools import cache
 from types import SimpleNamespace
 from typing import Any
 
-from sqlalchemy import Dialect, Insert, Table, bindparam, insert, select, text
+from sqlalchemy import Insert, Table, bindparam, insert, select, text
 from sqlalchemy.orm import Session
 
 from app.audit.models import AuditEvent
-from app.common.direct import raise_as_sqlalchemy
+from app.common.direct import DirectStatement, raise_as_sqlalchemy
 from app.common.types import utcnow
 
 GENESIS = "0" * 64
@@ -117,20 +117,24 @@ def commit_insert(session: Session, table: Table, values: dict[str, Any], actor:
     # Inside a test's transaction the session's commit only releases a savepoint: leave it to the session.
     own_commit = not connection.in_nested_transaction()
     raw = connection.connection.driver_connection
-    run_sql, run_params = _pg_statement(connection.dialect, table, values, returning=True)
+    dialect = connection.dialect
+    run = _insert_of(table, tuple(values), returning=True).compiled(dialect)
+    run_params = run.parameters(values)
+    lock, head = _CHAIN_LOCK_DIRECT.compiled(dialect), _LAST_HASH_DIRECT.compiled(dialect)
     try:
         with raw.pipeline():
-            inserted = raw.execute(run_sql, run_params)
-            raw.execute(_PG_CHAIN_LOCK, (_CHAIN_LOCK,))
-            head = raw.execute(_PG_LAST_HASH)
+            inserted = raw.execute(run.sql, run_params)
+            raw.execute(lock.sql, lock.parameters({"key": _CHAIN_LOCK}))
+            last_hash = raw.execute(head.sql, head.parameters({}))
             row_id = inserted.fetchone()[0]  # waits for the first round trip
-            last = head.fetchone()
-            event = _event(actor, action, object_type, row_id, "ok", detail, last[0] if last else None)
-            raw.execute(*_pg_statement(connection.dialect, AuditEvent.__table__, vars(event)))
+            last = last_hash.fetchone()
+            event = vars(_event(actor, action, object_type, row_id, "ok", detail, last[0] if last else None))
+            append = _insert_of(AuditEvent.__table__, tuple(event)).compiled(dialect)
+            raw.execute(append.sql, append.parameters(event))
             if own_commit:
                 raw.commit()  # sends COMMIT with the event and waits: the second round trip
     except raw.Error as error:
-        raise_as_sqlalchemy(connection, error, run_sql, run_params)
+        raise_as_sqlalchemy(connection, error, run.sql, run_params)
     session.commit()  # nothing left to send when the pipeline committed
     return row_id
 
@@ -140,24 +144,16 @@ def _insert_into(table: Table) -> Insert:
     return insert(table)  # built once per table (FINDINGS.md B10)
 
 
-_PG_CHAIN_LOCK = "SELECT pg_advisory_xact_lock(%s)"
-_PG_LAST_HASH = "SELECT hash FROM audit_events ORDER BY id DESC LIMIT 1"
-_PG_SQL: dict[tuple[str, tuple[str, ...], bool], tuple[str, dict[str, Any]]] = {}
+@cache
+def _insert_of(table: Table, names: tuple[str, ...], *, returning: bool = False) -> DirectStatement:
+    """An INSERT of columns ``names`` into ``table`` (RETURNING its id), built once per column set."""
+    stmt = insert(table).values({name: bindparam(name, type_=table.c[name].type) for name in names})
+    return DirectStatement(stmt.returning(table.c.id) if returning else stmt)
 
 
-def _pg_statement(dialect: Dialect, table: Table, values: dict[str, Any], *,
-                  returning: bool = False) -> tuple[str, dict[str, Any]]:
-    """An INSERT of ``values`` into ``table`` as psycopg SQL (compiled once per column set) and its
-    parameters, each converted by its column's type as SQLAlchemy would (JSONB, UTC datetimes)."""
-    key = (table.name, tuple(values), returning)
-    if key not in _PG_SQL:
-        stmt = insert(table).values({name: bindparam(name, type_=table.c[name].type) for name in values})
-        if returning:
-            stmt = stmt.returning(table.c.id)
-        processors = {name: table.c[name].type.dialect_impl(dialect).bind_processor(dialect) for name in values}
-        _PG_SQL[key] = (str(stmt.compile(dialect=dialect)), {k: p for k, p in processors.items() if p})
-    sql, processors = _PG_SQL[key]
-    return sql, {name: processors[name](value) if name in processors else value for name, value in values.items()}
+# The chain's statements for the pipeline, compiled from the ones record() runs.
+_CHAIN_LOCK_DIRECT = DirectStatement(_CHAIN_LOCK_SQL)
+_LAST_HASH_DIRECT = DirectStatement(_LAST_HASH)
 
 
 @dataclass

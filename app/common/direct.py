@@ -19,7 +19,7 @@ from collections import namedtuple
 from collections.abc import Callable, Sequence
 from typing import Any, NoReturn
 
-from sqlalchemy import Connection, Integer, Select, String, bindparam
+from sqlalchemy import Connection, Executable, Integer, String, bindparam
 from sqlalchemy.dialects.postgresql import ARRAY
 from sqlalchemy.engine import Dialect
 from sqlalchemy.exc import DBAPIError
@@ -72,8 +72,11 @@ def _in_ids_postgresql(element: in_ids, compiler, **kw) -> str:  # noqa: ANN001
     return f"{compiler.process(element.column, **kw)} = ANY({compiler.process(element.ids, **kw)})"
 
 
-class _Compiled:
-    def __init__(self, statement: Select, dialect: Dialect):
+class CompiledStatement:
+    """A statement compiled for one dialect: its SQL text, its parameters converted by their types, and
+    (for one that returns rows) a named-tuple row type and its columns' result converters."""
+
+    def __init__(self, statement: Executable, dialect: Dialect):
         compiled = statement.compile(dialect=dialect)
         self.sql = compiled.string
         self.compiled = compiled
@@ -85,7 +88,7 @@ class _Compiled:
                 binds[name] = processor
         self.binds = binds
         self.dialect = dialect
-        self.columns = list(statement.selected_columns)
+        self.columns = list(getattr(statement, "exported_columns", ()))  # SELECT or RETURNING columns
         self.results: list[tuple[int, Callable[[Any], Any]]] | None = None  # from the first answer's types
         self.row = namedtuple("Row", [c.key for c in self.columns], rename=True)  # type: ignore[misc]
 
@@ -104,17 +107,22 @@ class _Compiled:
 
 
 class DirectStatement:
-    """A Core SELECT run on the session's DBAPI connection (see the module docstring)."""
+    """A Core statement run on the session's DBAPI connection (see the module docstring)."""
 
-    def __init__(self, statement: Select):
+    def __init__(self, statement: Executable):
         self.statement = statement
-        self._compiled: dict[str, _Compiled] = {}
+        self._compiled: dict[str, CompiledStatement] = {}
+
+    def compiled(self, dialect: Dialect) -> CompiledStatement:
+        """Compiled for ``dialect`` once (for callers that drive the cursor themselves, as a pipeline does)."""
+        compiled = self._compiled.get(dialect.name)
+        if compiled is None:
+            compiled = self._compiled[dialect.name] = CompiledStatement(self.statement, dialect)
+        return compiled
 
     def rows(self, session: Session, values: dict[str, Any] | None = None) -> list[Any]:
         connection = session.connection()  # begins the session's transaction (SQLite: a deferred BEGIN)
-        compiled = self._compiled.get(connection.dialect.name)
-        if compiled is None:
-            compiled = self._compiled[connection.dialect.name] = _Compiled(self.statement, connection.dialect)
+        compiled = self.compiled(connection.dialect)
         params = compiled.parameters(values or {})
         raw = connection.connection.dbapi_connection
         try:

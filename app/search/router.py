@@ -80,6 +80,8 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
                                  train_seconds=model.train_seconds))
     request = {"method": method, "descriptions": descriptions, "confidences": confidences, "conditions": conditions,
                "limit": limit, "trusted": trusted, "threshold": threshold}
+    # The writes come last and commit in there, so the write lock (SQLite) / audit-chain lock
+    # (PostgreSQL) covers two inserts and a commit, not the building and serialising of the answer.
     search_id = commit_insert(session, SearchRun.__table__, {
         "case_id": case_id, "statement_ids": statement_ids, "method": method, "request": request,
         "results": [{"rank": r.rank, "person_id": r.person.id, "external_id": r.person.external_id,
@@ -89,8 +91,6 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
         principal.actor, "search.run", object_type="search",
         detail={"method": method, "descriptions": descriptions, "case_id": case_id, "statement_ids": statement_ids,
                 "trusted": trusted, "threshold": threshold, "returned": [r.person.id for r in results]})
-    # The writes come last and commit in there, so the write lock (SQLite) / audit-chain lock
-    # (PostgreSQL) covers two inserts and a commit, not the building and serialising of the answer.
     out = SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=search_id, results=results,
                     stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
     # Serialised here, on the request's thread: returned as a model, FastAPI would validate it again on
