@@ -145,6 +145,10 @@ def create_app() -> FastAPI:
         openapi_url="/api/openapi.json",
         docs_url="/docs",
         redoc_url=None,
+        # The service exports no OpenTelemetry data. FastAPI's own layer is off: FastAPI 0.163.2 does not
+        # know opentelemetry-api 1.46's unconfigured logs provider, took it for a configured one, and ran
+        # its per-request telemetry on every request for nothing (FINDINGS.md B13).
+        telemetry={"tracing": False, "metrics": False, "logs": False, "operation_spans": False},
     )
 
     @app.exception_handler(AppError)

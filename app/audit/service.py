@@ -9,13 +9,27 @@ from __future__ import annotations
 
 import hashlib
 import json
+import secrets
 from dataclasses import dataclass
 from datetime import datetime
 from functools import cache
 from types import SimpleNamespace
 from typing import Any
 
-from sqlalchemy import Insert, Table, bindparam, insert, select, text
+from sqlalchemy import (
+    Insert,
+    Integer,
+    String,
+    Table,
+    bindparam,
+    cast,
+    func,
+    insert,
+    literal,
+    select,
+    text,
+    true,
+)
 from sqlalchemy.orm import Session
 
 from app.audit.models import AuditEvent
@@ -103,10 +117,13 @@ def commit_insert(session: Session, table: Table, values: dict[str, Any], actor:
     """Inserts one row into ``table`` (``values`` gives every column but the id), appends the audit event
     naming it (its new id as object_id) and commits: how a search stores its run.
 
-    On PostgreSQL this is two round trips instead of six (FINDINGS.md B12), through psycopg's pipeline
-    mode: BEGIN, the INSERT, the chain lock and the chain-head read go together, then the event's INSERT
-    and COMMIT. The head is still read under the lock: the server runs pipelined statements one after
-    the other, and under READ COMMITTED each statement takes its snapshot when it starts."""
+    On PostgreSQL this is one round trip instead of six (FINDINGS.md B12, B13): in psycopg's pipeline
+    mode the chain lock, one statement that inserts the row and its event, and the COMMIT are sent
+    together. The event's hash is computed by that statement, from the canonical text built here with
+    the two parts only the database knows left open (the new row's id and the chain head), so the head
+    is read under the lock: the server runs pipelined statements one after the other, and under READ
+    COMMITTED each takes its snapshot when it starts. The lock is held for the statement and the
+    commit only, never across a round trip."""
     if session.get_bind().dialect.name != "postgresql":
         row_id = session.execute(_insert_into(table), values).inserted_primary_key[0]
         record(session, actor, action, object_type=object_type, object_id=row_id, detail=detail)
@@ -118,25 +135,39 @@ def commit_insert(session: Session, table: Table, values: dict[str, Any], actor:
     own_commit = not connection.in_nested_transaction()
     raw = connection.connection.driver_connection
     dialect = connection.dialect
-    run = _insert_of(table, tuple(values), returning=True).compiled(dialect)
-    run_params = run.parameters(values)
-    lock, head = _CHAIN_LOCK_DIRECT.compiled(dialect), _LAST_HASH_DIRECT.compiled(dialect)
+    event, parts = _open_event(actor, action, object_type, detail)
+    run = _chained_insert(table, tuple(values)).compiled(dialect)
+    params = run.parameters({**values, **{f"event_{k}": v for k, v in event.items()},
+                             "canon_0": parts[0], "canon_1": parts[1], "canon_2": parts[2]})
+    lock = _CHAIN_LOCK_DIRECT.compiled(dialect)
     try:
         with raw.pipeline():
-            inserted = raw.execute(run.sql, run_params)
             raw.execute(lock.sql, lock.parameters({"key": _CHAIN_LOCK}))
-            last_hash = raw.execute(head.sql, head.parameters({}))
-            row_id = inserted.fetchone()[0]  # waits for the first round trip
-            last = last_hash.fetchone()
-            event = vars(_event(actor, action, object_type, row_id, "ok", detail, last[0] if last else None))
-            append = _insert_of(AuditEvent.__table__, tuple(event)).compiled(dialect)
-            raw.execute(append.sql, append.parameters(event))
+            inserted = raw.execute(run.sql, params)
             if own_commit:
-                raw.commit()  # sends COMMIT with the event and waits: the second round trip
+                raw.commit()  # sends everything and waits: the one round trip
+            row_id = int(inserted.fetchone()[0])
     except raw.Error as error:
-        raise_as_sqlalchemy(connection, error, run.sql, run_params)
+        raise_as_sqlalchemy(connection, error, run.sql, params)
     session.commit()  # nothing left to send when the pipeline committed
     return row_id
+
+
+# Stand-ins for the two values the database fills in; random per event, so no detail can contain them.
+def _open_event(actor: Actor | None, action: str, object_type: str,
+                detail: dict[str, Any] | None) -> tuple[dict[str, Any], tuple[str, str, str]]:
+    """An event's columns but object_id, prev_hash and hash, and its canonical text (``_canonical``)
+    split where the object id and the previous hash go."""
+    token = secrets.token_hex(16)
+    object_slot, prev_slot = f"{token}o", f"{token}p"
+    event = _event(actor, action, object_type, object_slot, "ok", detail, prev_slot)
+    text_ = _canonical(event).decode()  # ASCII: json.dumps escapes everything else
+    head, _, rest = text_.partition(object_slot)
+    middle, _, tail = rest.partition(prev_slot)
+    if object_slot in tail or prev_slot in tail or not middle:
+        raise RuntimeError("the canonical text of an audit event did not split at its open slots")
+    columns = {k: v for k, v in vars(event).items() if k not in ("object_id", "prev_hash", "hash")}
+    return columns, (head, middle, tail)
 
 
 @cache
@@ -145,15 +176,28 @@ def _insert_into(table: Table) -> Insert:
 
 
 @cache
-def _insert_of(table: Table, names: tuple[str, ...], *, returning: bool = False) -> DirectStatement:
-    """An INSERT of columns ``names`` into ``table`` (RETURNING its id), built once per column set."""
-    stmt = insert(table).values({name: bindparam(name, type_=table.c[name].type) for name in names})
-    return DirectStatement(stmt.returning(table.c.id) if returning else stmt)
+def _chained_insert(table: Table, names: tuple[str, ...]) -> DirectStatement:
+    """One statement: the row (columns ``names``) into ``table``, and its audit event chained to the
+    current head, its hash computed from the canonical text's three parts (``_open_event``).
+    Returns the row's id."""
+    events = AuditEvent.__table__
+    run = insert(table).values({n: bindparam(n, type_=table.c[n].type) for n in names}) \
+        .returning(table.c.id).cte("run")
+    head = select(func.coalesce(_LAST_HASH.scalar_subquery(), GENESIS).label("hash")).cte("head")
+    object_id = cast(run.c.id, String)
+    canonical = (bindparam("canon_0", type_=String) + object_id + bindparam("canon_1", type_=String)
+                 + head.c.hash + bindparam("canon_2", type_=String))
+    digest = func.encode(func.sha256(func.convert_to(canonical, literal("UTF8"))), literal("hex"))
+    given = ("at", "user_id", "username", "action", "object_type", "outcome", "client_ip", "detail")
+    chosen = select(*[bindparam(f"event_{n}", type_=events.c[n].type) for n in given],
+                    object_id, head.c.hash, digest).select_from(run).join(head, true())
+    stmt = insert(events).from_select([*given, "object_id", "prev_hash", "hash"], chosen) \
+        .returning(cast(events.c.object_id, Integer)).add_cte(run).add_cte(head)
+    return DirectStatement(stmt)
 
 
-# The chain's statements for the pipeline, compiled from the ones record() runs.
+# The chain lock for the pipeline, compiled from the statement record() runs.
 _CHAIN_LOCK_DIRECT = DirectStatement(_CHAIN_LOCK_SQL)
-_LAST_HASH_DIRECT = DirectStatement(_LAST_HASH)
 
 
 @dataclass

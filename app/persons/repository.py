@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
-from sqlalchemy import Select, func, select
+from sqlalchemy import Select, and_, func, select
 from sqlalchemy.orm import Session
 
 from app.common.direct import DirectStatement, in_ids
@@ -91,7 +91,13 @@ def versions(session: Session, person_id: int) -> list[PersonVersion]:
 # and SQLAlchemy's building, keying and executing of the statements cost more than running them
 # (FINDINGS.md B10, B12).
 _PERSONS, _PHOTOS = Person.__table__, PersonPhoto.__table__
-_ROWS_BY_ID = DirectStatement(select(_PERSONS).where(in_ids(_PERSONS.c.id, "ids")))
+# A record with k photos is k rows (most have none: one row); the photos in upload order.
+_SHOWN = DirectStatement(
+    select(_PERSONS, *[_PHOTOS.c[name].label(f"photo_{name}")
+                       for name in ("id", "content_type", "width", "height", "size_bytes")])
+    .outerjoin(_PHOTOS, and_(_PHOTOS.c.person_id == _PERSONS.c.id, _PHOTOS.c.deleted_at.is_(None)))
+    .where(in_ids(_PERSONS.c.id, "ids"))
+    .order_by(_PHOTOS.c.id))
 _PHOTOS_OF = DirectStatement(
     select(_PHOTOS.c.id, _PHOTOS.c.person_id, _PHOTOS.c.content_type, _PHOTOS.c.width, _PHOTOS.c.height,
            _PHOTOS.c.size_bytes)
@@ -99,9 +105,26 @@ _PHOTOS_OF = DirectStatement(
     .order_by(_PHOTOS.c.id))
 
 
-def rows_by_id(session: Session, person_ids: Sequence[int]) -> dict[int, Any]:
-    """The records of ``person_ids`` as named tuples (read only to be shown: cheaper than ORM objects)."""
-    return {row.id: row for row in _ROWS_BY_ID.rows(session, {"ids": person_ids})}
+class Photo(NamedTuple):
+    id: int
+    content_type: str
+    width: int
+    height: int
+    size_bytes: int
+
+
+def shown(session: Session, person_ids: Sequence[int]) -> dict[int, tuple[Any, list[Photo]]]:
+    """The records of ``person_ids`` with their photos, in one read: {id: (record, photos)}; records are
+    named tuples of the persons table's columns (and the photo columns of the read)."""
+    out: dict[int, tuple[Any, list[Photo]]] = {}
+    for row in _SHOWN.rows(session, {"ids": person_ids}):
+        entry = out.get(row.id)
+        if entry is None:
+            entry = out[row.id] = (row, [])
+        if row.photo_id is not None:
+            entry[1].append(Photo(row.photo_id, row.photo_content_type, row.photo_width, row.photo_height,
+                                  row.photo_size_bytes))
+    return out
 
 
 def photos(session: Session, person_ids: Sequence[int]) -> dict[int, list[PersonPhoto]]:

@@ -20,7 +20,7 @@ from app.config import get_settings
 from app.errors import Conflict, InvalidInput, NotFound, PayloadTooLarge
 from app.persons import repository
 from app.persons.models import Person, PersonPhoto, PersonVersion
-from app.persons.schemas import EXTERNAL_ID_PATTERN, PersonCreate, PersonOut, PersonUpdate, PhotoOut
+from app.persons.schemas import EXTERNAL_ID_PATTERN, PersonCreate, PersonOut, PersonUpdate
 
 REQUIRED_ON_RECORD = ("gender", "age", "height_cm")
 
@@ -38,25 +38,32 @@ def _history(session: Session, person: Person, change: str, actor: Actor, reason
 
 
 def to_out(person: Person | Any, photos: Iterable[Any] = ()) -> PersonOut:
-    """A stored record as the API shows it: an ORM object, a named tuple of the persons table's columns
-    (app.common.direct), or a SQLAlchemy row of them.
+    """A stored record as the API shows it (``out_fields``, validated)."""
+    return PersonOut.model_validate(out_fields(person, photos))
+
+
+def out_fields(person: Person | Any, photos: Iterable[Any] = ()) -> dict[str, Any]:
+    """``PersonOut``'s fields of a stored record, in its order, as plain values: what a search answer
+    serialises without building 30 models (the search's tests compare the bytes with the model's).
+    ``person`` is an ORM object, a named tuple of the persons table's columns (app.common.direct), or a
+    SQLAlchemy row of them.
 
     A SQLAlchemy row is read through its mapping: attribute access on one costs about six times a
     mapping lookup (FINDINGS.md B10)."""
     get = person._mapping.__getitem__ if hasattr(person, "_mapping") else partial(getattr, person)
     pid, age, height = get("id"), get("age"), get("height_cm")
-    return PersonOut(
-        id=pid, external_id=get("external_id"),
+    return {
+        "id": pid, "external_id": get("external_id"),
         **{key: get(key) for key in vocab.ATTRIBUTE_KEYS},
-        age_band=vocab.age_band(age) if age is not None else None,
-        height_band=vocab.height_band(height) if height is not None else None,
-        notes=get("notes"), version=get("version"), created_at=get("created_at"),
-        created_by=get("created_by"), updated_at=get("updated_at"), updated_by=get("updated_by"),
-        deleted_at=get("deleted_at"),
-        photos=[PhotoOut(id=p.id, content_type=p.content_type, width=p.width, height=p.height,
-                         size_bytes=p.size_bytes, url=f"/api/persons/{pid}/photos/{p.id}")
-                for p in photos],
-    )
+        "height_cm": float(height) if height is not None else None,
+        "age_band": vocab.age_band(age) if age is not None else None,
+        "height_band": vocab.height_band(height) if height is not None else None,
+        "notes": get("notes"), "version": get("version"), "created_at": get("created_at"),
+        "created_by": get("created_by"), "updated_at": get("updated_at"), "updated_by": get("updated_by"),
+        "deleted_at": get("deleted_at"),
+        "photos": [{"id": p.id, "content_type": p.content_type, "width": p.width, "height": p.height,
+                    "size_bytes": p.size_bytes, "url": f"/api/persons/{pid}/photos/{p.id}"} for p in photos],
+    }
 
 
 def create(session: Session, data: PersonCreate, actor: Actor, *, audit: bool = True) -> Person:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+import pydantic_core
 from fastapi import APIRouter, Response
 from sqlalchemy import select
 from sqlalchemy.orm import Session
@@ -17,7 +18,7 @@ from app.common.types import PathId, utcnow
 from app.db import ReadSessionDep, SessionDep
 from app.errors import InvalidInput, NotFound, responses
 from app.persons import repository as persons
-from app.persons.service import to_out
+from app.persons.service import out_fields, to_out
 from app.search import service
 from app.search.methods import lineup_fillers
 from app.search.models import ModelVersion, SearchRun
@@ -28,7 +29,6 @@ from app.search.schemas import (
     SearchIn,
     SearchMethodOut,
     SearchOut,
-    SearchResult,
     SearchRunOut,
 )
 
@@ -61,15 +61,15 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
         raise InvalidInput(str(error)) from None
     ranking = outcome.ranking
     person_ids = [int(outcome.gallery.ids[i]) for i in ranking.indices]
-    rows = persons.rows_by_id(reader, person_ids)
-    photos = persons.photos(reader, person_ids)
-    # The methods build explanations from plain Python types (their tests check it): no deep copy here.
-    # model_construct: every part is already validated (PersonOut by to_out, plain JSON explanations).
-    results = [SearchResult.model_construct(rank=rank, score=float(score), person=to_out(rows[pid], photos[pid]),
-                                            explanation=explanation)
+    shown = persons.shown(reader, person_ids)
+    # The answer is built as plain values in SearchOut's shape and serialised by pydantic's serialiser
+    # (answer_json): 30 validated PersonOut models cost ~1 ms of a search's ~9 ms of CPU (FINDINGS.md
+    # B13). The methods build explanations from plain Python types (their tests check it).
+    results = [{"rank": rank, "score": float(score), "person": out_fields(*shown[pid]),
+                "explanation": explanation}
                for rank, (pid, score, explanation) in enumerate(zip(person_ids, ranking.scores,
                                                                     ranking.explanations, strict=True), start=1)
-               if pid in rows]
+               if pid in shown]
     # Every read is done: end the read snapshot before queueing for the write turn, so no search holds
     # an old snapshot while it waits (a SQLite checkpoint waits for those, FINDINGS.md B11).
     if reader is not session:  # (tests give both the one session of their transaction)
@@ -84,18 +84,24 @@ def _execute(session: Session, reader: Session, principal: Principal, *, method:
     # (PostgreSQL) covers two inserts and a commit, not the building and serialising of the answer.
     search_id = commit_insert(session, SearchRun.__table__, {
         "case_id": case_id, "statement_ids": statement_ids, "method": method, "request": request,
-        "results": [{"rank": r.rank, "person_id": r.person.id, "external_id": r.person.external_id,
-                     "score": r.score} for r in results],
+        "results": [{"rank": r["rank"], "person_id": r["person"]["id"], "external_id": r["person"]["external_id"],
+                     "score": r["score"]} for r in results],
         "model_version": outcome.model.version, "created_by_id": principal.user.id,
         "created_by": principal.user.username, "created_at": utcnow()},
         principal.actor, "search.run", object_type="search",
         detail={"method": method, "descriptions": descriptions, "case_id": case_id, "statement_ids": statement_ids,
-                "trusted": trusted, "threshold": threshold, "returned": [r.person.id for r in results]})
-    out = SearchOut(method=method, disclaimer=service.DISCLAIMER, search_id=search_id, results=results,
-                    stats=_json(ranking.stats), model_version=outcome.model.version, witnesses=len(descriptions))
+                "trusted": trusted, "threshold": threshold, "returned": [r["person"]["id"] for r in results]})
+    answer = {"method": method, "disclaimer": service.DISCLAIMER, "search_id": search_id, "results": results,
+              "stats": _json(ranking.stats), "model_version": outcome.model.version, "witnesses": len(descriptions)}
     # Serialised here, on the request's thread: returned as a model, FastAPI would validate it again on
     # another thread hop and serialise it on the event loop (response_model still documents it).
-    return Response(out.model_dump_json(), media_type="application/json")
+    return Response(answer_json(answer), media_type="application/json")
+
+
+def answer_json(answer: dict[str, Any]) -> bytes:
+    """A search answer built in ``SearchOut``'s field order as the JSON ``SearchOut`` gives: the same
+    serialiser (pydantic-core), its default of null for non-finite floats."""
+    return pydantic_core.to_json(answer, inf_nan_mode="null")
 
 
 @router.get("/search/methods", response_model=list[SearchMethodOut], operation_id="list_search_methods",
@@ -163,12 +169,10 @@ def lineup(body: LineupIn, session: SessionDep, reader: ReadSessionDep, principa
                     ([body.description] if body.description is not None else body.descriptions or [])]
     rows = lineup_fillers(gallery, int(row), descriptions, body.n, model.method)
     ids = [int(gallery.ids[r]) for r in rows]
-    people = persons.rows_by_id(reader, ids + [body.suspect_person_id])
-    photos = persons.photos(reader, list(people))
+    people = persons.shown(reader, ids + [body.suspect_person_id])
     record(session, principal.actor, "search.lineup", object_type="person", object_id=body.suspect_person_id,
            detail={"fillers": ids, "method": body.method})
     from app.search.methods import lineup as lineup_module
 
-    return LineupOut(suspect=to_out(people[body.suspect_person_id], photos[body.suspect_person_id]),
-                     fillers=[to_out(people[i], photos[i]) for i in ids],
+    return LineupOut(suspect=to_out(*people[body.suspect_person_id]), fillers=[to_out(*people[i]) for i in ids],
                      rule=(lineup_module.__doc__ or "").strip())

@@ -109,3 +109,34 @@ def test_lineup_fillers_exclude_the_suspect(client, analyst, officer):
                        json={"suspect_person_id": suspect["id"], "description": WITNESS, "n": 2, "method": "query"}).json()
     ids = [f["external_id"] for f in body["fillers"]]
     assert "S-1" not in ids and len(ids) == 2 and all(f["gender"] == "F" for f in body["fillers"])
+
+
+def test_search_answer_is_exactly_what_its_model_serialises(client, analyst, officer):
+    """The answer is built as plain values, not models (app.search.router.answer_json): its bytes must be
+    the bytes SearchOut gives for the same content - field order, datetimes, floats, nulls, photos."""
+    import cv2
+    import numpy as np
+
+    from app.search.schemas import SearchOut
+
+    seed(client, analyst)
+    blank = client.post("/api/persons", headers=analyst,
+                        json={"external_id": "S-6", "gender": "F", "age": 28, "height_cm": 162.5,
+                              "notes": "tattoo \u00e9\u00e8 \u2014 left arm"}).json()
+    for shade in (120, 180):
+        ok, png = cv2.imencode(".png", np.full((128, 96, 3), shade, np.uint8))
+        assert client.post(f"/api/persons/{blank['id']}/photos", headers=analyst,
+                           files={"photo": ("face.png", png.tobytes(), "image/png")}).status_code == 201
+    shown_blank = []
+    for method in [m["name"] for m in client.get("/api/search/methods", headers=officer).json()]:
+        response = client.post("/api/search", headers=officer, json={"description": WITNESS, "method": method})
+        assert response.status_code == 200, (method, response.text)
+        assert response.content == SearchOut.model_validate_json(response.content).model_dump_json().encode(), method
+        people = {r["person"]["external_id"]: r["person"] for r in response.json()["results"]}
+        if "S-1" in people:
+            assert people["S-1"]["height_cm"] == 162.0 and people["S-1"]["photos"] == [], method
+        if "S-6" in people:  # (the thesis's query method filters out a record with its face unknown)
+            shown_blank.append(method)
+            assert len(people["S-6"]["photos"]) == 2 and people["S-6"]["face_type"] is None, method
+            assert people["S-6"]["height_cm"] == 162.5 and "\u2014" in people["S-6"]["notes"], method
+    assert "witness_model" in shown_blank, shown_blank

@@ -71,6 +71,17 @@ def test_a_database_error_is_raised_as_sqlalchemy_raises_it(db):
     assert not raised.value.connection_invalidated
 
 
+def _plan(db, statement, ids) -> str:  # noqa: ANN001
+    sql = str(statement.compile(dialect=db.get_bind().dialect))
+    connection = db.connection()
+    if connection.dialect.name == "sqlite":
+        return " ".join(str(row) for row in connection.exec_driver_sql("EXPLAIN QUERY PLAN " + sql, (str(ids),)))
+    # The test tables are small enough for a scan to be cheapest: ask whether an index could serve.
+    connection.execute(text("SET LOCAL enable_seqscan = off"))
+    name = next(iter(statement.compile(dialect=connection.dialect).binds))
+    return " ".join(r[0] for r in connection.exec_driver_sql("EXPLAIN " + sql, {name: ids}))
+
+
 def test_in_ids_is_an_index_lookup_not_a_scan(db):
     """A boolean-typed clause was rendered "... = 1" on SQLite, which has no native boolean: that hid the
     primary key from the planner, and every search scanned all persons (SQLite 223 -> 73 searches/s in
@@ -79,10 +90,37 @@ def test_in_ids_is_an_index_lookup_not_a_scan(db):
     statement = select(persons_table.c.id).where(in_ids(persons_table.c.id, "ids"))
     sql = str(statement.compile(dialect=db.get_bind().dialect))
     assert sql.rstrip().endswith(")"), sql  # the clause itself, not compared with anything
-    connection = db.connection()
-    if connection.dialect.name == "sqlite":
-        plan = " ".join(str(row) for row in connection.exec_driver_sql("EXPLAIN QUERY PLAN " + sql, ("[1, 2]",)))
-    else:  # the test table is small enough for a scan to be cheapest: ask whether an index could serve
-        connection.execute(text("SET LOCAL enable_seqscan = off"))
-        plan = " ".join(r[0] for r in connection.exec_driver_sql("EXPLAIN " + sql, {"ids": [1, 2]}))
+    plan = _plan(db, statement, [1, 2])
     assert "SCAN persons" not in plan and "Seq Scan" not in plan, plan
+
+
+def test_a_search_reads_its_records_and_photos_by_index(db):
+    """The one read of a search's records and their photos (repository.shown) looks both up by index."""
+    from app.persons.repository import _SHOWN
+
+    plan = _plan(db, _SHOWN.statement, [1, 2])
+    assert "SCAN persons" not in plan and "SCAN person_photos" not in plan and "Seq Scan" not in plan, plan
+
+
+def test_shown_gives_each_record_once_with_its_live_photos_in_order(db, people):
+    from app.common.types import utcnow
+    from app.persons.models import PersonPhoto
+    from app.persons.repository import shown
+
+    def photo(person_id: int, size: int, deleted: bool = False) -> PersonPhoto:
+        made = PersonPhoto(person_id=person_id, content_type="image/png", data=b"x" * size, sha256=f"{size:064d}",
+                           width=10 + size, height=20 + size, size_bytes=size, deleted_at=utcnow() if deleted else None)
+        db.add(made)
+        db.flush()
+        return made
+
+    first, second, third = photo(people[0], 1), photo(people[0], 2, deleted=True), photo(people[0], 3)
+    other = photo(people[1], 4)
+    got = shown(db, [people[0], people[1], people[2], 999_999])
+    assert set(got) == {people[0], people[1], people[2]}
+    assert [p.id for p in got[people[0]][1]] == [first.id, third.id] and second.id not in {p.id for p in got[people[0]][1]}
+    assert got[people[0]][1][1] == (third.id, "image/png", 13, 23, 3)
+    assert [p.id for p in got[people[1]][1]] == [other.id] and got[people[2]][1] == []
+    record = got[people[2]][0]
+    assert (record.id, record.external_id, record.notes, record.height_cm) == (people[2], "D-2", "note 2", 152.5)
+    assert record.created_at.tzinfo is UTC
