@@ -16,6 +16,8 @@ from functools import cache
 from types import SimpleNamespace
 from typing import Any
 
+from psycopg import ClientCursor
+from psycopg.pq import TransactionStatus
 from sqlalchemy import (
     Insert,
     Integer,
@@ -117,13 +119,14 @@ def commit_insert(session: Session, table: Table, values: dict[str, Any], actor:
     """Inserts one row into ``table`` (``values`` gives every column but the id), appends the audit event
     naming it (its new id as object_id) and commits: how a search stores its run.
 
-    On PostgreSQL this is one round trip instead of six (FINDINGS.md B12, B13): in psycopg's pipeline
-    mode the chain lock, one statement that inserts the row and its event, and the COMMIT are sent
-    together. The event's hash is computed by that statement, from the canonical text built here with
-    the two parts only the database knows left open (the new row's id and the chain head), so the head
-    is read under the lock: the server runs pipelined statements one after the other, and under READ
-    COMMITTED each takes its snapshot when it starts. The lock is held for the statement and the
-    commit only, never across a round trip."""
+    On PostgreSQL this is one round trip instead of six (FINDINGS.md B12, B13): one query text of
+    several statements - BEGIN, the chain lock, one statement that inserts the row and its event, COMMIT -
+    with its values bound on the client (psycopg's ClientCursor, values quoted by libpq). The event's
+    hash is computed by that statement, from the canonical text built here with the two parts only the
+    database knows left open (the new row's id and the chain head), so the head is read under the lock:
+    the server runs the statements one after the other, and under READ COMMITTED each takes its
+    snapshot when it starts. The lock is held for that statement and the commit only, never across a
+    round trip."""
     if session.get_bind().dialect.name != "postgresql":
         row_id = session.execute(_insert_into(table), values).inserted_primary_key[0]
         record(session, actor, action, object_type=object_type, object_id=row_id, detail=detail)
@@ -134,23 +137,42 @@ def commit_insert(session: Session, table: Table, values: dict[str, Any], actor:
     # Inside a test's transaction the session's commit only releases a savepoint: leave it to the session.
     own_commit = not connection.in_nested_transaction()
     raw = connection.connection.driver_connection
-    dialect = connection.dialect
     event, parts = _open_event(actor, action, object_type, detail)
-    run = _chained_insert(table, tuple(values)).compiled(dialect)
+    run = _chained_insert(table, tuple(values)).compiled(connection.dialect)
     params = run.parameters({**values, **{f"event_{k}": v for k, v in event.items()},
                              "canon_0": parts[0], "canon_1": parts[1], "canon_2": parts[2]})
-    lock = _CHAIN_LOCK_DIRECT.compiled(dialect)
+    # psycopg sends BEGIN in a round trip of its own before the first statement of a transaction; a
+    # transaction not begun yet is begun by the query itself, in autocommit mode.
+    begin = own_commit and raw.pgconn.transaction_status == TransactionStatus.IDLE
+    sql = ";".join((*(["BEGIN"] if begin else []), _CHAIN_LOCK_STATEMENT, run.sql, *(["COMMIT"] if own_commit else [])))
     try:
-        with raw.pipeline():
-            raw.execute(lock.sql, lock.parameters({"key": _CHAIN_LOCK}))
-            inserted = raw.execute(run.sql, params)
-            if own_commit:
-                raw.commit()  # sends everything and waits: the one round trip
-            row_id = int(inserted.fetchone()[0])
+        if begin:
+            raw.autocommit = True
+        try:
+            cursor = ClientCursor(raw)
+            cursor.execute(sql, params)
+            while cursor.description is None or cursor.description[0].name != "object_id":
+                if not cursor.nextset():
+                    raise RuntimeError("the audited insert returned no id")
+            row_id = int(cursor.fetchone()[0])
+        finally:
+            if begin:
+                _leave_autocommit(raw)
     except raw.Error as error:
-        raise_as_sqlalchemy(connection, error, run.sql, params)
-    session.commit()  # nothing left to send when the pipeline committed
+        raise_as_sqlalchemy(connection, error, sql, params)
+    session.commit()  # nothing left to send when the query committed
     return row_id
+
+
+def _leave_autocommit(raw: Any) -> None:
+    """Back to transactions, after a failed query's own BEGIN is rolled back; a lost connection is left
+    as it is (the caller raises its error, and the pool drops it)."""
+    try:
+        if raw.pgconn.transaction_status != TransactionStatus.IDLE:
+            raw.rollback()
+        raw.autocommit = False
+    except raw.Error:
+        pass
 
 
 # Stand-ins for the two values the database fills in; random per event, so no detail can contain them.
@@ -196,8 +218,8 @@ def _chained_insert(table: Table, names: tuple[str, ...]) -> DirectStatement:
     return DirectStatement(stmt)
 
 
-# The chain lock for the pipeline, compiled from the statement record() runs.
-_CHAIN_LOCK_DIRECT = DirectStatement(_CHAIN_LOCK_SQL)
+# The chain lock as record() takes it, with its key written in (commit_insert binds nothing else to it).
+_CHAIN_LOCK_STATEMENT = f"SELECT pg_advisory_xact_lock({int(_CHAIN_LOCK)})"
 
 
 @dataclass

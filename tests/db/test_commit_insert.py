@@ -115,3 +115,50 @@ def test_a_lost_connection_raises_as_sqlalchemy_does_and_stores_nothing(database
     session.close()
     with database.connect() as connection:  # the pool recovered, and the run was not stored
         assert connection.execute(select(func.count()).select_from(SearchRun)).scalar_one() == runs_before
+
+
+def test_a_failed_insert_stores_nothing_and_leaves_the_connection_usable(database):
+    """On PostgreSQL the query begins its own transaction (autocommit mode for that one query): after
+    an error there the connection is back to transactions, idle, and the next write works."""
+    user_id = officer_id(database)
+    with database.connect() as connection:
+        runs_before = connection.execute(select(func.count()).select_from(SearchRun)).scalar_one()
+        events_before = connection.execute(select(func.count()).select_from(AuditEvent)).scalar_one()
+    session = sessionmaker(bind=database, expire_on_commit=False)()
+    try:
+        with pytest.raises(DBAPIError):  # no such account: the foreign key refuses the run
+            commit_insert(session, SearchRun.__table__, run_values(2**31 - 7, 8), Actor(user_id, "officer", "::1"),
+                          "search.run", object_type="search", detail={"n": 8})
+        session.rollback()
+        raw = session.connection().connection.driver_connection
+        if is_postgres():
+            assert raw.autocommit is False
+        run_id = commit_insert(session, SearchRun.__table__, run_values(user_id, 9), Actor(user_id, "officer", "::1"),
+                               "search.run", object_type="search", detail={"n": 9})
+    finally:
+        session.close()
+    with sessionmaker(bind=database)() as check:
+        assert check.scalar(select(func.count()).select_from(SearchRun)) == runs_before + 1
+        assert check.scalar(select(func.count()).select_from(AuditEvent)) == events_before + 1
+        assert check.get(SearchRun, run_id).request["n"] == 9
+        assert verify_chain(check).ok
+
+
+def test_the_stored_hash_covers_any_detail_text(database):
+    """The event's hash is computed from a canonical text whose id and previous-hash parts are filled in
+    by the database on PostgreSQL: quotes, backslashes, non-ASCII text and look-alikes of the stand-ins
+    in the detail must still give the hash the check command recomputes."""
+    user_id = officer_id(database)
+    tricky = {"quote": 'say "hi"\\n', "unicode": "\u00e9l\u00e8ve \u2014 \U0001f600", "nested": {"b": [1, 2.5, None]},
+              "lookalike": "0" * 32 + "o", "object_id": "1", "prev_hash": "x", "%(canon_1)s": "%s"}
+    session = sessionmaker(bind=database, expire_on_commit=False)()
+    try:
+        run_id = commit_insert(session, SearchRun.__table__, run_values(user_id, 10), Actor(user_id, "offi\u00e7er", "::1"),
+                               "search.run", object_type="search", detail=tricky)
+    finally:
+        session.close()
+    with sessionmaker(bind=database)() as check:
+        event = check.scalars(select(AuditEvent).where(AuditEvent.object_id == str(run_id))).one()
+        assert event.detail == tricky and event.username == "offi\u00e7er"
+        report = verify_chain(check)
+        assert report.ok, report.problem
