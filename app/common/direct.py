@@ -130,7 +130,10 @@ class DirectStatement:
             try:
                 cursor.execute(compiled.sql, params)
                 fetched = cursor.fetchall()
-                results = compiled.result_processors(cursor.description)
+                # (psycopg builds the description anew on each call: read it for the first answer only)
+                results = compiled.results
+                if results is None:
+                    results = compiled.result_processors(cursor.description)
             finally:
                 cursor.close()
         except connection.dialect.loaded_dbapi.Error as error:
