@@ -805,37 +805,40 @@ class WitnessModel(Method):
             if personal.any():
                 values[personal] = self._personal(gallery, cache, key, given, slots[personal], col)
             ll[key] = values
-        # What does not depend on the row, once per attribute; per row only the record and its ratio.
+        # Per attribute once, for all rows: the answer as shown, whether each record agrees, its ratio;
+        # per row only the assembling (a search builds 30 x 10 of these, FINDINGS.md B13).
+        records = gallery.records(rows)
         per_key = []
         for key, given in answers.items():
             shown = [GENDER_LABELS[int(a) - 1] if key == "gender" else (int(a) if key != "height_cm" else a)
                      for a, _c, _s in given]
             confidence = (CONFIDENCE_LABELS[given[0][2]] if len(given) == 1
                           else [CONFIDENCE_LABELS[s] for _a, _c, s in given])
-            window = key in ("age", "height_cm")  # within the thesis's +-5 year / +-5 cm window
-            per_key.append((key, shown, shown[0] if len(shown) == 1 else shown, confidence, window,
-                            [float(a) for a in shown] if window else None, (ll[key] - terms[key][1]).tolist()))
+            values = [record[key] for record in records]
+            if key in ("age", "height_cm"):  # within the thesis's +-5 year / +-5 cm window
+                numbers = [float(a) for a in shown]
+                agrees = [None if v is None else all(abs(float(v) - a) <= 5.0 + 1e-3 for a in numbers)
+                          for v in values]
+            elif len(shown) == 1:
+                only = shown[0]
+                agrees = [None if v is None else v == only for v in values]
+            else:
+                agrees = [None if v is None else all(a == v for a in shown) for v in values]
+            llr = [round(x, 4) for x in (ll[key] - terms[key][1]).tolist()]
+            per_key.append((key, shown[0] if len(shown) == 1 else shown, confidence, values, agrees, llr))
         not_used = {k: "unknown or not trusted" for k in ATTRIBUTE_KEYS if k not in answers}
         posterior = log_posterior.tolist()
         out = []
-        for i, record in enumerate(gallery.records(rows)):
-            attributes: dict[str, Any] = {}
-            for key, shown, answer, confidence, window, numbers, llr in per_key:
-                value = record[key]
-                if value is None:
-                    agrees = None
-                elif window:
-                    agrees = all(abs(float(value) - a) <= 5.0 + 1e-3 for a in numbers)
-                else:
-                    agrees = all(a == value for a in shown)
-                attributes[key] = {"answer": answer, "record": value, "agrees": agrees, "llr": round(llr[i], 4),
-                                   "confidence": confidence}
+        for i in range(len(records)):
+            attributes: dict[str, Any] = {key: {"answer": answer, "record": values[i], "agrees": agrees[i],
+                                                "llr": llr[i], "confidence": confidence}
+                                          for key, answer, confidence, values, agrees, llr in per_key}
             out.append({
                 "contributions": attributes,
-                "agreed": [k for k, v in attributes.items() if v["agrees"] is True],
-                "disagreed": [k for k, v in attributes.items() if v["agrees"] is False],
+                "agreed": [key for key, _a, _c, _v, agrees, _l in per_key if agrees[i] is True],
+                "disagreed": [key for key, _a, _c, _v, agrees, _l in per_key if agrees[i] is False],
                 "not_used": dict(not_used),
-                "llr_total": round(sum(v["llr"] for v in attributes.values()), 4),
+                "llr_total": round(sum(llr[i] for *_, llr in per_key), 4),
                 "log_posterior": round(posterior[i], 4),
                 "personal_model": bool(personal[i]),
                 "training_views_of_person": int(self._view_counts[slots[i]]) if personal[i] else 0,
