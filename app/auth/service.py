@@ -151,7 +151,16 @@ def authenticate(session: Session, token: str) -> tuple[Any, Any, bool]:
 
 
 def touch(session: Session, token_id: int) -> None:
-    session.execute(update(AuthToken).where(AuthToken.id == token_id).values(last_used_at=utcnow()))
+    """Refreshes a session's idle clock and commits at once, before the request does its work.
+
+    Committed inside the request's transaction, the refresh held the token row's lock (PostgreSQL) or
+    the write gate (SQLite) until the request ended, and every request with the same token that arrived
+    meanwhile was due a refresh too and queued behind it for a whole request (FINDINGS.md B14). The
+    UPDATE is also conditional, so those that raced the first change nothing."""
+    now = utcnow()
+    session.execute(update(AuthToken).where(AuthToken.id == token_id, AuthToken.last_used_at <= now - _TOUCH_EVERY)
+                    .values(last_used_at=now))
+    session.commit()
 
 
 def logout(session: Session, token_row: AuthToken, actor: Actor) -> None:
