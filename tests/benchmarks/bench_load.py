@@ -458,11 +458,18 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
                                config.views_per_person, config.seed + 1)
         out["views"] = d.import_views(views)
         # The import starts a background retraining of every learned method (roughset takes seconds of
-        # CPU at this size); measuring while it runs would charge its CPU to the baselines.
+        # CPU at this size); measuring while it runs would charge its CPU to the baselines. Waited for by
+        # its count of views (at least the imported ones; the seed has fewer): a server process still
+        # finishing its start-up training on the seed views can log "roughset trained on" after the
+        # mark too, and that ended this wait early before (FINDINGS.md B14).
+        def retrained() -> bool:
+            counts = re.findall(r"roughset trained on (\d+) views", d.log("serve.log")[mark:])
+            return any(int(n) >= out["views"] for n in counts)
+
         deadline = time.monotonic() + 300
-        while "roughset trained on" not in d.log("serve.log")[mark:] and time.monotonic() < deadline:
+        while not retrained() and time.monotonic() < deadline:
             time.sleep(0.2)
-        out["background_training"] = "roughset trained on" in d.log("serve.log")[mark:]
+        out["background_training"] = retrained()
         log(f"[{database}] {config.persons:,} persons imported in {out['import_persons_s']:.1f} s, "
             f"{out['views']:,} training views")
 
