@@ -18,6 +18,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app import vocabulary
 from app.auth.deps import Officer
+from app.common import gcwatch
 from app.common.vocabulary_schema import VocabularyOut
 from app.config import configure_logging, get_settings
 from app.db import get_engine
@@ -107,6 +108,7 @@ def _validation_detail(error: RequestValidationError) -> list[dict]:
 def create_app() -> FastAPI:
     settings = get_settings()
     configure_logging()
+    gcwatch.watch()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):  # noqa: ANN202

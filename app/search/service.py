@@ -22,7 +22,7 @@ from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
-from app.common import versions
+from app.common import gcwatch, versions
 from app.persons.models import Person
 from app.search.gallery import FACIAL_KEYS, GENDER_CODES, Gallery, TrainingViews, encode_description
 from app.search.methods import METHODS, Method, Ranking, create_method
@@ -144,6 +144,7 @@ class SearchEngine:
                     self.full_loads += 1
                 self._gallery, self._gallery_stamp = gallery, stamp
                 log.info("gallery %s: %d records in %.3f s", how, len(gallery), time.perf_counter() - started)
+                gcwatch.settle()
         return self._gallery, stamp  # type: ignore[return-value]
 
     def _refreshed(self, session: Session, stamp: tuple[int, str]) -> Gallery | None:
@@ -192,6 +193,7 @@ class SearchEngine:
             method.fit(gallery, views)
             model = Model(method, persons_stamp, views_stamp, len(views), time.perf_counter() - started)
             self._models[name] = model  # swapped in only now, complete
+            gcwatch.settle()
             if method.learned:
                 self.trainings.append(model)
                 log.info("%s trained on %d views in %.2f s", name, len(views), model.train_seconds)
