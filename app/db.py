@@ -99,6 +99,9 @@ def write_gate(path: str, timeout: float = 30.0) -> WriteGate:
         return _GATES.setdefault(os.path.abspath(path), WriteGate(os.path.abspath(path), timeout))
 
 
+SLOW_CHECKPOINT_SECONDS = 0.1
+
+
 class WalCheckpointer:
     """Keeps a busy SQLite database's write-ahead log short, off the request path.
 
@@ -152,13 +155,18 @@ class WalCheckpointer:
             # Most of the log is copied first without the gate (PASSIVE: blocks nobody), so the
             # TRUNCATE under the gate has only the last commits left to copy.
             connection.execute("PRAGMA wal_checkpoint(PASSIVE)").fetchone()
+            log_bytes = self.wal_bytes()
             self.gate.acquire()
+            held = time.perf_counter()
             try:
                 busy, _, _ = connection.execute("PRAGMA wal_checkpoint(TRUNCATE)").fetchone()
             finally:
                 self.gate.release()
+                held = time.perf_counter() - held
         finally:
             connection.close()
+        if held >= SLOW_CHECKPOINT_SECONDS:  # every writer waited that long (FINDINGS.md B15's open stalls)
+            log.warning("WAL checkpoint held the write gate for %.2f s (log %.1f MB before it)", held, log_bytes / 1e6)
         if not busy:
             self.checkpoints += 1
         return not busy

@@ -116,3 +116,23 @@ def test_the_background_thread_keeps_the_log_under_its_limit(tmp_path):
     finally:
         engine.dispose()
         stop_wal_checkpointer(checkpointer)
+
+
+def test_a_checkpoint_that_holds_the_write_gate_long_is_logged(database, monkeypatch, caplog):
+    import logging
+
+    import app.db
+
+    path, engine, checkpointer = database
+    write(engine, 500)
+    monkeypatch.setattr(app.db, "SLOW_CHECKPOINT_SECONDS", 0.0)
+    with caplog.at_level(logging.WARNING, logger=app.db.log.name):
+        assert checkpointer.checkpoint() is True
+    assert any("held the write gate for" in r.getMessage() and "MB before it" in r.getMessage()
+               for r in caplog.records)
+    monkeypatch.setattr(app.db, "SLOW_CHECKPOINT_SECONDS", 3600.0)
+    caplog.clear()
+    write(engine, 10)
+    with caplog.at_level(logging.WARNING, logger=app.db.log.name):
+        assert checkpointer.checkpoint() is True
+    assert not [r for r in caplog.records if "held the write gate" in r.getMessage()]
