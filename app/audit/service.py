@@ -184,10 +184,10 @@ def _open_event(actor: Actor | None, action: str, object_type: str,
     object_slot, prev_slot = f"{token}o", f"{token}p"
     event = _event(actor, action, object_type, object_slot, "ok", detail, prev_slot)
     text_ = _canonical(event).decode()  # ASCII: json.dumps escapes everything else
+    if text_.count(object_slot) != 1 or text_.count(prev_slot) != 1:
+        raise RuntimeError("the canonical text of an audit event did not split at its open slots")
     head, _, rest = text_.partition(object_slot)
     middle, _, tail = rest.partition(prev_slot)
-    if object_slot in tail or prev_slot in tail or not middle:
-        raise RuntimeError("the canonical text of an audit event did not split at its open slots")
     columns = {k: v for k, v in vars(event).items() if k not in ("object_id", "prev_hash", "hash")}
     return columns, (head, middle, tail)
 

@@ -114,7 +114,8 @@ class DirectStatement:
         self._compiled: dict[str, CompiledStatement] = {}
 
     def compiled(self, dialect: Dialect) -> CompiledStatement:
-        """Compiled for ``dialect`` once (for callers that drive the cursor themselves, as a pipeline does)."""
+        """Compiled for ``dialect`` once (also for callers that drive the cursor themselves, as
+        app.audit.service.commit_insert does)."""
         compiled = self._compiled.get(dialect.name)
         if compiled is None:
             compiled = self._compiled[dialect.name] = CompiledStatement(self.statement, dialect)

@@ -144,7 +144,8 @@ class SearchEngine:
                     self.full_loads += 1
                 self._gallery, self._gallery_stamp = gallery, stamp
                 log.info("gallery %s: %d records in %.3f s", how, len(gallery), time.perf_counter() - started)
-                gcwatch.settle()
+                if how == "loaded":  # (a merge after edits builds a few arrays, not worth a full collection)
+                    gcwatch.settle()
         return self._gallery, stamp  # type: ignore[return-value]
 
     def _refreshed(self, session: Session, stamp: tuple[int, str]) -> Gallery | None:
