@@ -19,6 +19,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from app import vocabulary
 from app.auth.deps import Officer
 from app.common import gcwatch
+from app.common.stallwatch import StallWatch, StallWatchMiddleware
 from app.common.vocabulary_schema import VocabularyOut
 from app.config import configure_logging, get_settings
 from app.db import get_engine
@@ -109,6 +110,7 @@ def create_app() -> FastAPI:
     settings = get_settings()
     configure_logging()
     gcwatch.watch()
+    stalls = StallWatch()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):  # noqa: ANN202
@@ -120,6 +122,7 @@ def create_app() -> FastAPI:
 
         anyio.to_thread.current_default_thread_limiter().total_tokens = settings.request_threads
         checkpointer = start_wal_checkpointer(settings.database_url)
+        stalls.start()
         consumer = start_embedded_worker() if settings.embedded_worker else None
         if settings.warm_up:
             from app.db import get_read_sessionmaker
@@ -130,6 +133,7 @@ def create_app() -> FastAPI:
         try:
             yield
         finally:
+            stalls.stop()
             if consumer is not None:
                 stop_embedded_worker(consumer)
             if checkpointer is not None:
@@ -195,6 +199,7 @@ def create_app() -> FastAPI:
                              "nothing was changed.", "detail": None}, status_code=500)
 
     app.add_middleware(SecurityHeaders)
+    app.add_middleware(StallWatchMiddleware, watch=stalls)  # outermost: it times the whole request
 
     @app.get("/api/health", tags=["service"], operation_id="health")
     def health() -> JSONResponse:

@@ -462,9 +462,15 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
         # its count of views (at least the imported ones; the seed has fewer): a server process still
         # finishing its start-up training on the seed views can log "roughset trained on" after the
         # mark too, and that ended this wait early before (FINDINGS.md B14).
+        # Trained on the imported views = on as many as the seed's plus the imported (the seed's count
+        # from the start-up lines before the mark; with few imported views, "at least the imported
+        # number" would take a seed-data line for one).
+        seed_views = max(map(int, re.findall(r"trained on (\d+) views", d.log("serve.log")[:mark])), default=0)
+        wanted_views = seed_views + out["views"]
+
         def retrained() -> bool:
             counts = re.findall(r"roughset trained on (\d+) views", d.log("serve.log")[mark:])
-            return any(int(n) >= out["views"] for n in counts)
+            return any(int(n) >= wanted_views for n in counts)
 
         deadline = time.monotonic() + 300
         while not retrained() and time.monotonic() < deadline:
@@ -487,10 +493,18 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
             for body in bodies[:40]:
                 http.post("/api/search", json=body).raise_for_status()
         # With `--workers N` every process has its own gallery and models: search on fresh connections
-        # (the kernel hands them to any process) until each has trained on the imported views.
+        # (the kernel hands them to any process) until each has trained on the imported views. Counted
+        # by views: a process that finished its start-up training after the mark logged a line about
+        # the seed data, and was taken for warm, so its first search on the imported data - a 1 s
+        # gallery read and a 3 s training, with that process's other searches queued behind them - fell
+        # in the measured mix (FINDINGS.md B16).
+        def warm_processes() -> set[str]:
+            lines = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views",
+                               d.log("serve.log")[mark:])
+            return {pid for pid, n in lines if int(n) >= wanted_views}
+
         deadline = time.monotonic() + 300
-        while len(set(re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on",
-                                 d.log("serve.log")[mark:]))) < config.serve_workers:
+        while len(warm_processes()) < config.serve_workers:
             if time.monotonic() > deadline:
                 raise RuntimeError("not every server process warmed up:\n" + d.log("serve.log")[-3000:])
             with httpx.Client(base_url=d.base, headers={"Authorization": officer}, timeout=300) as fresh:
