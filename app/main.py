@@ -124,15 +124,19 @@ def create_app() -> FastAPI:
         checkpointer = start_wal_checkpointer(settings.database_url)
         stalls.start()
         consumer = start_embedded_worker() if settings.embedded_worker else None
-        if settings.warm_up:
-            from app.db import get_read_sessionmaker
-            from app.search.methods import METHODS
-            from app.search.service import ENGINE
+        from app.db import get_read_sessionmaker
+        from app.search.methods import METHODS
+        from app.search.service import ENGINE
 
+        if settings.warm_up:
             ENGINE.prepare_in_background(get_read_sessionmaker(), list(METHODS))
+        follower = (ENGINE.follow_changes(get_read_sessionmaker(), settings.follow_changes_seconds)
+                    if settings.follow_changes_seconds > 0 else None)
         try:
             yield
         finally:
+            if follower is not None:
+                follower.stop()
             stalls.stop()
             if consumer is not None:
                 stop_embedded_worker(consumer)

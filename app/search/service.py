@@ -32,6 +32,8 @@ log = logging.getLogger("app.search")
 
 # Above this share of the gallery changed since the cached one, it is read in full instead of merged.
 MERGE_LIMIT = 0.2
+# A method searched within this many seconds is kept current by a server process's ChangeFollower.
+IN_USE_SECONDS = 600.0
 DISCLAIMER = ("Possible matches ranked by how well each record fits the witness's description. They are leads "
               "for an investigator to check, not identifications.")
 _GALLERY_COLUMNS = (Person.id, Person.gender, Person.age, Person.height_cm) + tuple(
@@ -120,6 +122,7 @@ class SearchEngine:
         self._model_locks = {name: threading.Lock() for name in METHODS}
         self.trainings: list[Model] = []  # models trained in this process since the last drain (for the log)
         self.full_loads = 0  # galleries read in full (the rest were merged from changed records)
+        self.searched: dict[str, float] = {}  # method -> when a search last asked for it (monotonic s)
 
     def clear(self) -> None:
         """Forget the cached gallery and models (tests whose database state is rolled back between them)."""
@@ -170,6 +173,10 @@ class SearchEngine:
         """Method ``name``'s model and the gallery, both current (one read of the change counters)."""
         if name not in METHODS:
             raise ValueError(f"unknown method {name!r}; known methods: {', '.join(METHODS)}")
+        self.searched[name] = time.monotonic()
+        return self._current(session, name)
+
+    def _current(self, session: Session, name: str) -> tuple[Model, Gallery]:
         stamps = versions.current_all(session)
         gallery, persons_stamp = self.gallery(session, stamps[versions.PERSONS])
         return self._model(session, name, gallery, persons_stamp, stamps[versions.VIEWS]), gallery
@@ -224,7 +231,7 @@ class SearchEngine:
             session = session_factory()
             try:
                 for name in names:
-                    self.model(session, name)
+                    self._current(session, name)
                     session.rollback()  # a fresh snapshot for the next one; nothing is held meanwhile
             except Exception:  # noqa: BLE001 - a search will retry the training and report any error
                 log.exception("background preparation of %s failed", ", ".join(names))
@@ -235,10 +242,87 @@ class SearchEngine:
         thread.start()
         return thread
 
+    def stale(self, session: Session, names: Sequence[str]) -> list[str]:
+        """Which of methods ``names`` would be rebuilt (with the gallery) by a search now."""
+        stamps = versions.current_all(session)
+        if self._gallery is not None and self._gallery_stamp != stamps[versions.PERSONS]:
+            return list(names)
+        return [name for name in names if (model := self._models.get(name)) is None
+                or model.persons_stamp != stamps[versions.PERSONS] or model.views_stamp != stamps[versions.VIEWS]]
+
+    def follow_changes(self, session_factory, interval: float, *,  # noqa: ANN001
+                       in_use_seconds: float = IN_USE_SECONDS) -> ChangeFollower:
+        """Rebuilds, on a thread, what searches of this process use when another process changed the
+        data (FINDINGS.md B16)."""
+        return ChangeFollower(self, session_factory, interval, in_use_seconds).start()
+
     def retrain_in_background(self, session_factory) -> threading.Thread:  # noqa: ANN001
         """After a views change: every learned method retrained off the request."""
         return self.prepare_in_background(session_factory, [name for name, factory in METHODS.items()
                                                             if getattr(factory, "learned", False)])
+
+
+class ChangeFollower:
+    """Keeps the gallery and the models that searches use current, off the request path.
+
+    A change made through one server process (an import, an edit) is seen by the others only when a
+    search there compares the change counters, and that search then waits for the gallery read and the
+    training, with every other search of that process queued behind it: 1-4 s after a 100,000-record
+    import (FINDINGS.md B16). This thread reads the counters every ``interval`` seconds and rebuilds at
+    once what is stale among the methods searched in the last ``in_use_seconds`` (a method nobody
+    asks for, e.g. roughset at 6-14 s, is not retrained for nothing). Searches still never answer from
+    stale data: one that arrives during the rebuild waits for it, as before, but for less of it.
+    """
+
+    def __init__(self, engine: SearchEngine, session_factory, interval: float,  # noqa: ANN001
+                 in_use_seconds: float):
+        self.engine, self.session_factory = engine, session_factory
+        self.interval, self.in_use_seconds = interval, in_use_seconds
+        self.rebuilds = 0  # rounds that found something stale and rebuilt it (tests and the log)
+        self._failing = False
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    def start(self) -> ChangeFollower:
+        self._thread = threading.Thread(target=self._run, name="follow-changes", daemon=True)
+        self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=30)
+
+    def _run(self) -> None:
+        while not self._stop.wait(self.interval):
+            try:
+                self.follow()
+                self._failing = False
+            except Exception:  # noqa: BLE001 - the database down now is tried again next round
+                if not self._failing:  # logged once per outage, not every round
+                    log.warning("following data changes failed; retrying every %.1f s", self.interval,
+                                exc_info=True)
+                self._failing = True
+
+    def follow(self) -> list[str]:
+        """One round: the methods rebuilt."""
+        now = time.monotonic()
+        in_use = [name for name, at in list(self.engine.searched.items()) if now - at <= self.in_use_seconds]
+        if not in_use:
+            return []
+        session = self.session_factory()
+        try:
+            stale = self.engine.stale(session, in_use)
+            session.rollback()
+            for name in stale:
+                self.engine._current(session, name)  # noqa: SLF001 - not a search: leaves `searched` as is
+                session.rollback()
+        finally:
+            session.close()
+        if stale:
+            self.rebuilds += 1
+            log.info("rebuilt after a data change, before a search needed it: %s", ", ".join(stale))
+        return stale
 
 
 ENGINE = SearchEngine()
