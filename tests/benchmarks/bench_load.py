@@ -442,6 +442,51 @@ def pg_activity(d: Deployment) -> str:
     return "\n".join("  " + " | ".join(str(v) for v in row) for row in rows)
 
 
+def views_after_import(d: Deployment, mark: int, imported: int) -> int:
+    """How many training views the database holds after an import of ``imported``: the seed's (from the
+    start-up training lines before ``mark``) plus those. With few imported views, "at least the imported
+    number" would take a seed-data line for one."""
+    seed_views = max(map(int, re.findall(r"trained on (\d+) views", d.log("serve.log")[:mark])), default=0)
+    return seed_views + imported
+
+
+def wait_retrained(d: Deployment, mark: int, wanted_views: int, timeout: float = 300) -> bool:
+    """Waits for the importing process's background retraining (roughset, the last one) on
+    ``wanted_views``. Counted by views: a server process still finishing its start-up training on the
+    seed views can log "roughset trained on" after the mark too, and that ended this wait early before
+    (FINDINGS.md B14)."""
+    def retrained() -> bool:
+        counts = re.findall(r"roughset trained on (\d+) views", d.log("serve.log")[mark:])
+        return any(int(n) >= wanted_views for n in counts)
+
+    deadline = time.monotonic() + timeout
+    while not retrained() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    return retrained()
+
+
+def warm_processes(d: Deployment, mark: int, wanted_views: int) -> set[str]:
+    """The server processes that trained witness_model on ``wanted_views`` since ``mark``."""
+    lines = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views", d.log("serve.log")[mark:])
+    return {pid for pid, n in lines if int(n) >= wanted_views}
+
+
+def warm_every_process(d: Deployment, token: str, body: dict[str, Any], mark: int, wanted_views: int,
+                       workers: int, timeout: float = 300) -> None:
+    """With `--workers N` every process has its own gallery and models: searches on fresh connections
+    (the kernel hands them to any process) until each has trained witness_model on the imported views.
+    Counted by views: a process that finished its start-up training after the mark logged a line about
+    the seed data and was taken for warm, so its first search on the imported data - a 1 s gallery
+    read and a 3 s training, with that process's other searches queued behind - fell in the measured
+    mix (FINDINGS.md B16)."""
+    deadline = time.monotonic() + timeout
+    while len(warm_processes(d, mark, wanted_views)) < workers:
+        if time.monotonic() > deadline:
+            raise RuntimeError("not every server process warmed up:\n" + d.log("serve.log")[-3000:])
+        with httpx.Client(base_url=d.base, headers={"Authorization": token}, timeout=300) as fresh:
+            fresh.post("/api/search", json=body).raise_for_status()
+
+
 def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path, client: str,  # noqa: PLR0913
                     out: dict[str, Any], log) -> dict[str, Any]:  # noqa: ANN001
     if True:
@@ -458,24 +503,9 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
                                config.views_per_person, config.seed + 1)
         out["views"] = d.import_views(views)
         # The import starts a background retraining of every learned method (roughset takes seconds of
-        # CPU at this size); measuring while it runs would charge its CPU to the baselines. Waited for by
-        # its count of views (at least the imported ones; the seed has fewer): a server process still
-        # finishing its start-up training on the seed views can log "roughset trained on" after the
-        # mark too, and that ended this wait early before (FINDINGS.md B14).
-        # Trained on the imported views = on as many as the seed's plus the imported (the seed's count
-        # from the start-up lines before the mark; with few imported views, "at least the imported
-        # number" would take a seed-data line for one).
-        seed_views = max(map(int, re.findall(r"trained on (\d+) views", d.log("serve.log")[:mark])), default=0)
-        wanted_views = seed_views + out["views"]
-
-        def retrained() -> bool:
-            counts = re.findall(r"roughset trained on (\d+) views", d.log("serve.log")[mark:])
-            return any(int(n) >= wanted_views for n in counts)
-
-        deadline = time.monotonic() + 300
-        while not retrained() and time.monotonic() < deadline:
-            time.sleep(0.2)
-        out["background_training"] = retrained()
+        # CPU at this size); measuring while it runs would charge its CPU to the baselines.
+        wanted_views = views_after_import(d, mark, out["views"])
+        out["background_training"] = wait_retrained(d, mark, wanted_views)
         log(f"[{database}] {config.persons:,} persons imported in {out['import_persons_s']:.1f} s, "
             f"{out['views']:,} training views")
 
@@ -492,23 +522,8 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
                 out[f"first_{method}_ms"] = (time.perf_counter() - started) * 1000
             for body in bodies[:40]:
                 http.post("/api/search", json=body).raise_for_status()
-        # With `--workers N` every process has its own gallery and models: search on fresh connections
-        # (the kernel hands them to any process) until each has trained on the imported views. Counted
-        # by views: a process that finished its start-up training after the mark logged a line about
-        # the seed data, and was taken for warm, so its first search on the imported data - a 1 s
-        # gallery read and a 3 s training, with that process's other searches queued behind them - fell
-        # in the measured mix (FINDINGS.md B16).
-        def warm_processes() -> set[str]:
-            lines = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views",
-                               d.log("serve.log")[mark:])
-            return {pid for pid, n in lines if int(n) >= wanted_views}
-
-        deadline = time.monotonic() + 300
-        while len(warm_processes()) < config.serve_workers:
-            if time.monotonic() > deadline:
-                raise RuntimeError("not every server process warmed up:\n" + d.log("serve.log")[-3000:])
-            with httpx.Client(base_url=d.base, headers={"Authorization": officer}, timeout=300) as fresh:
-                fresh.post("/api/search", json={**bodies[1], "method": "witness_model"}).raise_for_status()
+        warm_every_process(d, officer, {**bodies[1], "method": "witness_model"}, mark, wanted_views,
+                           config.serve_workers)
         log(f"[{database}] warm-up: first query {out['first_query_ms']:.0f} ms, first witness_model "
             f"{out['first_witness_model_ms']:.0f} ms")
 
