@@ -25,7 +25,7 @@ class StallWatch:
     def __init__(self, *, slow_seconds: float = SLOW_SECONDS, gap_seconds: float = GAP_SECONDS,
                  tick: float = 0.1):
         self.slow_seconds, self.gap_seconds, self.tick = slow_seconds, gap_seconds, tick
-        self.inflight: dict[int, tuple[float, str]] = {}  # request key -> (start, "METHOD path")
+        self.inflight: dict[int, tuple[float, dict]] = {}  # request key -> (start, its ASGI scope)
         self.reported: set[int] = set()
         self.gaps = 0  # ticks that came late by gap_seconds or more (tests and the log)
         self._stop = threading.Event()
@@ -41,9 +41,9 @@ class StallWatch:
         if self._thread is not None:
             self._thread.join(timeout=5)
 
-    def began(self, key: int, what: str) -> float:
+    def began(self, key: int, scope: dict) -> float:
         started = time.monotonic()
-        self.inflight[key] = (started, what)
+        self.inflight[key] = (started, scope)
         return started
 
     def ended(self, key: int, started: float) -> None:
@@ -70,12 +70,13 @@ class StallWatch:
         self.check(now)
 
     def check(self, now: float) -> None:
-        slow = [(key, started, what) for key, (started, what) in list(self.inflight.items())
+        slow = [(key, started, scope) for key, (started, scope) in list(self.inflight.items())
                 if now - started >= self.slow_seconds and key not in self.reported]
         if not slow:
             return
         self.reported.update(key for key, _, _ in slow)
-        requests = ", ".join(f"{what} ({now - started:.2f} s)" for _, started, what in slow)
+        requests = ", ".join(f"{scope.get('method', '?')} {scope.get('path', '')} ({now - started:.2f} s)"
+                             for _, started, scope in slow)
         log.warning("slow requests still running: %s; %d in flight in all; threads:\n%s",
                     requests, len(self.inflight), thread_stacks())
 
@@ -102,7 +103,7 @@ class StallWatchMiddleware:
             await self.app(scope, receive, send)
             return
         key = id(scope)
-        started = self.watch.began(key, f"{scope['method']} {scope.get('path', '')}")
+        started = self.watch.began(key, scope)  # (named only if it turns out slow)
         try:
             await self.app(scope, receive, send)
         finally:
