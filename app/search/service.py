@@ -32,8 +32,6 @@ log = logging.getLogger("app.search")
 
 # Above this share of the gallery changed since the cached one, it is read in full instead of merged.
 MERGE_LIMIT = 0.2
-# A method searched within this many seconds is kept current by a server process's ChangeFollower.
-IN_USE_SECONDS = 600.0
 DISCLAIMER = ("Possible matches ranked by how well each record fits the witness's description. They are leads "
               "for an investigator to check, not identifications.")
 _GALLERY_COLUMNS = (Person.id, Person.gender, Person.age, Person.height_cm) + tuple(
@@ -122,7 +120,6 @@ class SearchEngine:
         self._model_locks = {name: threading.Lock() for name in METHODS}
         self.trainings: list[Model] = []  # models trained in this process since the last drain (for the log)
         self.full_loads = 0  # galleries read in full (the rest were merged from changed records)
-        self.searched: dict[str, float] = {}  # method -> when a search last asked for it (monotonic s)
 
     def clear(self) -> None:
         """Forget the cached gallery and models (tests whose database state is rolled back between them)."""
@@ -173,10 +170,6 @@ class SearchEngine:
         """Method ``name``'s model and the gallery, both current (one read of the change counters)."""
         if name not in METHODS:
             raise ValueError(f"unknown method {name!r}; known methods: {', '.join(METHODS)}")
-        self.searched[name] = time.monotonic()
-        return self._current(session, name)
-
-    def _current(self, session: Session, name: str) -> tuple[Model, Gallery]:
         stamps = versions.current_all(session)
         gallery, persons_stamp = self.gallery(session, stamps[versions.PERSONS])
         return self._model(session, name, gallery, persons_stamp, stamps[versions.VIEWS]), gallery
@@ -231,7 +224,7 @@ class SearchEngine:
             session = session_factory()
             try:
                 for name in names:
-                    self._current(session, name)
+                    self.model(session, name)
                     session.rollback()  # a fresh snapshot for the next one; nothing is held meanwhile
             except Exception:  # noqa: BLE001 - a search will retry the training and report any error
                 log.exception("background preparation of %s failed", ", ".join(names))
@@ -242,19 +235,19 @@ class SearchEngine:
         thread.start()
         return thread
 
-    def stale(self, session: Session, names: Sequence[str]) -> list[str]:
-        """Which of methods ``names`` would be rebuilt (with the gallery) by a search now."""
+    def stale(self, session: Session) -> tuple[bool, list[str]]:
+        """(whether the gallery, which methods' models) a search would rebuild now; only what this
+        process holds: the quickest model to train first."""
         stamps = versions.current_all(session)
-        if self._gallery is not None and self._gallery_stamp != stamps[versions.PERSONS]:
-            return list(names)
-        return [name for name in names if (model := self._models.get(name)) is None
-                or model.persons_stamp != stamps[versions.PERSONS] or model.views_stamp != stamps[versions.VIEWS]]
+        gallery = self._gallery is not None and self._gallery_stamp != stamps[versions.PERSONS]
+        held = sorted(self._models.values(), key=lambda model: model.train_seconds)
+        return gallery, [model.method.name for model in held if model.persons_stamp != stamps[versions.PERSONS]
+                         or model.views_stamp != stamps[versions.VIEWS]]
 
-    def follow_changes(self, session_factory, interval: float, *,  # noqa: ANN001
-                       in_use_seconds: float = IN_USE_SECONDS) -> ChangeFollower:
-        """Rebuilds, on a thread, what searches of this process use when another process changed the
-        data (FINDINGS.md B16)."""
-        return ChangeFollower(self, session_factory, interval, in_use_seconds).start()
+    def follow_changes(self, session_factory, interval: float) -> ChangeFollower:  # noqa: ANN001
+        """Rebuilds on a thread what this process holds when another process changed the data
+        (FINDINGS.md B16)."""
+        return ChangeFollower(self, session_factory, interval).start()
 
     def retrain_in_background(self, session_factory) -> threading.Thread:  # noqa: ANN001
         """After a views change: every learned method retrained off the request."""
@@ -263,21 +256,20 @@ class SearchEngine:
 
 
 class ChangeFollower:
-    """Keeps the gallery and the models that searches use current, off the request path.
+    """Keeps this process's gallery and models current, off the request path.
 
     A change made through one server process (an import, an edit) is seen by the others only when a
     search there compares the change counters, and that search then waits for the gallery read and the
     training, with every other search of that process queued behind it: 1-4 s after a 100,000-record
     import (FINDINGS.md B16). This thread reads the counters every ``interval`` seconds and rebuilds at
-    once what is stale among the methods searched in the last ``in_use_seconds`` (a method nobody
-    asks for, e.g. roughset at 6-14 s, is not retrained for nothing). Searches still never answer from
-    stale data: one that arrives during the rebuild waits for it, as before, but for less of it.
+    once what the process holds and is stale: the gallery, and each model it has built (at its warm-up
+    or for a search), the quickest to train first. A model it never built is left to the first search
+    that asks for it. Searches still never answer from stale data: one that arrives during a rebuild
+    waits for it, as before.
     """
 
-    def __init__(self, engine: SearchEngine, session_factory, interval: float,  # noqa: ANN001
-                 in_use_seconds: float):
-        self.engine, self.session_factory = engine, session_factory
-        self.interval, self.in_use_seconds = interval, in_use_seconds
+    def __init__(self, engine: SearchEngine, session_factory, interval: float):  # noqa: ANN001
+        self.engine, self.session_factory, self.interval = engine, session_factory, interval
         self.rebuilds = 0  # rounds that found something stale and rebuilt it (tests and the log)
         self._failing = False
         self._stop = threading.Event()
@@ -305,24 +297,26 @@ class ChangeFollower:
                 self._failing = True
 
     def follow(self) -> list[str]:
-        """One round: the methods rebuilt."""
-        now = time.monotonic()
-        in_use = [name for name, at in list(self.engine.searched.items()) if now - at <= self.in_use_seconds]
-        if not in_use:
+        """One round: what it rebuilt ("gallery" and method names)."""
+        if self.engine._gallery is None and not self.engine._models:  # noqa: SLF001 - nothing held yet
             return []
         session = self.session_factory()
         try:
-            stale = self.engine.stale(session, in_use)
+            gallery, stale = self.engine.stale(session)
             session.rollback()
-            for name in stale:
-                self.engine._current(session, name)  # noqa: SLF001 - not a search: leaves `searched` as is
+            if gallery:
+                self.engine.gallery(session)
                 session.rollback()
+            for name in stale:
+                self.engine.model(session, name)
+                session.rollback()  # a fresh snapshot for the next one; nothing is held meanwhile
         finally:
             session.close()
-        if stale:
+        rebuilt = (["gallery"] if gallery else []) + stale
+        if rebuilt:
             self.rebuilds += 1
-            log.info("rebuilt after a data change, before a search needed it: %s", ", ".join(stale))
-        return stale
+            log.info("rebuilt after a data change, before a search needed it: %s", ", ".join(rebuilt))
+        return rebuilt
 
 
 ENGINE = SearchEngine()

@@ -46,7 +46,8 @@ VARIANTS = {"follower off (baseline)": "0", "follower on": "1.0"}
 
 
 def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: int, pause: float,
-                searches: int, seed: int = 7) -> dict:
+                searches: int, retrained_first: int = 0, seed: int = 7) -> dict:
+    """``retrained_first``: before the pause, wait (up to 180 s) until that many processes retrained."""
     env = {"EYEWITNESS_SERVE_WORKERS": str(WORKERS), "EYEWITNESS_FOLLOW_CHANGES_SECONDS": follow_seconds}
     with Deployment(tmp, "sqlite", env=env) as d:
         d.serve()
@@ -56,7 +57,7 @@ def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: in
         d.import_persons(person_records(population))
         imported = d.import_views(training_views(population, max(1, persons // 100), 5, seed + 1))
         wanted = views_after_import(d, mark, imported)
-        wait_retrained(d, mark, wanted)
+        wait_retrained(d, mark, wanted, processes=WORKERS if follow_seconds != "0" else 1)
         bodies = search_bodies(population, max(2 * searches, 20), seed + 2)
         token = d.token("officer")["Authorization"]
         warm_every_process(d, token, {**bodies[0], "method": "witness_model"}, mark, wanted, WORKERS)
@@ -66,6 +67,15 @@ def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: in
         rng = np.random.default_rng(seed + 3)
         more = training_views(population, added_views, 1, int(rng.integers(1 << 30)))
         added = d.import_views(more)
+
+        def retrained() -> set[str]:
+            lines = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views",
+                               d.log("serve.log")[change:])
+            return {pid for pid, n in lines if int(n) >= wanted + added}
+
+        deadline = time.monotonic() + 180
+        while len(retrained()) < retrained_first and time.monotonic() < deadline:
+            time.sleep(0.2)
         time.sleep(pause)
         latencies = []
         for body in bodies[:searches]:
@@ -73,11 +83,8 @@ def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: in
                 started = time.perf_counter()
                 fresh.post("/api/search", json={**body, "method": "witness_model"}).raise_for_status()
                 latencies.append((time.perf_counter() - started) * 1000)
-        after = d.log("serve.log")[change:]
-        trained = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views", after)
-        return {"latencies_ms": latencies, "added_views": added,
-                "processes_retrained": len({pid for pid, n in trained if int(n) >= wanted + added}),
-                "followed": after.count("rebuilt after a data change")}
+        return {"latencies_ms": latencies, "added_views": added, "processes_retrained": len(retrained()),
+                "followed": d.log("serve.log")[change:].count("rebuilt after a data change")}
 
 
 def summary(result: dict) -> dict:
@@ -113,12 +120,15 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def test_every_process_follows_a_change_made_through_another(tmp_path):
-    """Small, and not timed: with the follower each process retrains by itself during the pause; without
-    it, only the importing process does (its background retraining) until searches arrive."""
-    on = run_variant(tmp_path / "on", "0.5", persons=2_000, added_views=20, pause=6, searches=0)
+    """Small, and not timed: with the follower every process retrains by itself, with no search; without
+    it only the importing process does (its background retraining), and the others wait for a search."""
+    on = run_variant(tmp_path / "on", "0.5", persons=2_000, added_views=20, pause=0, searches=0,
+                     retrained_first=WORKERS)
     # (the importing process retrains in the background anyway; its follower may log that round too)
     assert on["processes_retrained"] == WORKERS and on["followed"] >= WORKERS - 1, on
-    off = run_variant(tmp_path / "off", "0", persons=2_000, added_views=20, pause=6, searches=0)
+    # Off: once the importing process has retrained, 3 s more (6 rounds of the follower had it been on).
+    off = run_variant(tmp_path / "off", "0", persons=2_000, added_views=20, pause=3, searches=0,
+                      retrained_first=1)
     assert off["processes_retrained"] == 1 and off["followed"] == 0, off
 
 

@@ -450,14 +450,16 @@ def views_after_import(d: Deployment, mark: int, imported: int) -> int:
     return seed_views + imported
 
 
-def wait_retrained(d: Deployment, mark: int, wanted_views: int, timeout: float = 300) -> bool:
-    """Waits for the importing process's background retraining (roughset, the last one) on
-    ``wanted_views``. Counted by views: a server process still finishing its start-up training on the
+def wait_retrained(d: Deployment, mark: int, wanted_views: int, processes: int = 1, timeout: float = 300) -> bool:
+    """Waits until ``processes`` server processes retrained roughset (the slowest method) on
+    ``wanted_views``: the importing one in the background, the others by their change followers
+    (FINDINGS.md B16). Counted by views: a server process still finishing its start-up training on the
     seed views can log "roughset trained on" after the mark too, and that ended this wait early before
-    (FINDINGS.md B14)."""
+    (B14)."""
     def retrained() -> bool:
-        counts = re.findall(r"roughset trained on (\d+) views", d.log("serve.log")[mark:])
-        return any(int(n) >= wanted_views for n in counts)
+        lines = re.findall(r"\[(\d+)\] INFO app\.search: roughset trained on (\d+) views",
+                           d.log("serve.log")[mark:])
+        return len({pid for pid, n in lines if int(n) >= wanted_views}) >= processes
 
     deadline = time.monotonic() + timeout
     while not retrained() and time.monotonic() < deadline:
@@ -502,10 +504,10 @@ def _run_deployment(d: Deployment, database: str, config: Config, workdir: Path,
         views = training_views(population, max(1, round(config.persons * config.view_persons_fraction)),
                                config.views_per_person, config.seed + 1)
         out["views"] = d.import_views(views)
-        # The import starts a background retraining of every learned method (roughset takes seconds of
-        # CPU at this size); measuring while it runs would charge its CPU to the baselines.
+        # The import starts a retraining of every learned method in every server process (roughset takes
+        # seconds of CPU at this size); measuring while it runs would charge its CPU to the baselines.
         wanted_views = views_after_import(d, mark, out["views"])
-        out["background_training"] = wait_retrained(d, mark, wanted_views)
+        out["background_training"] = wait_retrained(d, mark, wanted_views, processes=config.serve_workers)
         log(f"[{database}] {config.persons:,} persons imported in {out['import_persons_s']:.1f} s, "
             f"{out['views']:,} training views")
 

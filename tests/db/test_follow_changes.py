@@ -41,15 +41,15 @@ def _add(made, external_id: str) -> int:  # as another server process would: its
         return person.id
 
 
-def test_a_round_rebuilds_only_the_stale_methods_in_use(made):
+def test_a_round_rebuilds_what_the_process_holds_and_only_when_stale(made):
     engine = SearchEngine()
     with made() as session:
-        engine.prepared(session, "query")  # a search of this process: query is in use
-    follower = ChangeFollower(engine, made, interval=60, in_use_seconds=600)
+        engine.prepared(session, "query")  # this process holds the gallery and query's model
+    follower = ChangeFollower(engine, made, interval=60)
     assert follower.follow() == []  # nothing changed
     added = _add(made, "FC-1")
     assert added not in engine._gallery.ids
-    assert follower.follow() == ["query"]  # witness_model and roughset were never searched here
+    assert follower.follow() == ["gallery", "query"]  # witness_model and roughset were never built here
     assert added in engine._gallery.ids and set(engine._models) == {"query"}
     assert follower.follow() == [] and follower.rebuilds == 1
     with made() as session:  # the next search finds everything current: nothing rebuilt in it
@@ -58,14 +58,23 @@ def test_a_round_rebuilds_only_the_stale_methods_in_use(made):
         assert gallery is engine._gallery and engine.full_loads == loads
 
 
-def test_a_method_not_searched_lately_is_left_to_its_next_search(made):
+def test_a_process_that_holds_nothing_reads_nothing(made):
+    engine = SearchEngine()
+    _add(made, "FC-2")
+    follower = ChangeFollower(engine, made, interval=60)
+    assert follower.follow() == [] and follower.rebuilds == 0
+    assert engine._gallery is None and engine._models == {}
+
+
+def test_the_quickest_model_is_rebuilt_first(made):
     engine = SearchEngine()
     with made() as session:
-        engine.prepared(session, "query")
-    _add(made, "FC-2")
-    follower = ChangeFollower(engine, made, interval=60, in_use_seconds=0)
-    time.sleep(0.01)
-    assert follower.follow() == [] and follower.rebuilds == 0
+        for name in ("witness_model", "query"):
+            engine.prepared(session, name)
+    assert engine._models["query"].train_seconds < engine._models["witness_model"].train_seconds
+    _add(made, "FC-4")
+    with made() as session:
+        assert engine.stale(session) == (True, ["query", "witness_model"])
 
 
 def test_the_thread_follows_a_change_by_itself(made):
