@@ -50,8 +50,8 @@ class Settings(BaseSettings):
     huey_url: str = ""  # empty: SQLite queue next to the database, or the same PostgreSQL database
     retrain_in_background: bool = True  # learned methods retrain on a thread after views change
     warm_up: bool = True  # each server process loads the gallery and trains the models as it starts
-    # Each server process checks for data changes made through the others this often and rebuilds what
-    # its searches use before one needs it (0 = off: the next search rebuilds).
+    # Each server process checks for data changes made through the others this often and rebuilds the
+    # gallery and models it holds before a search needs them (0 = off: the next search rebuilds).
     follow_changes_seconds: float = 1.0
 
     # Caps the SQLite file (pages of 4 KiB; 0 = no cap): a full disk made reproducible, and a quota.

@@ -19,6 +19,7 @@ log = logging.getLogger("app.stall")
 SLOW_SECONDS = 1.0
 GAP_SECONDS = 0.5
 STACK_FRAMES = 12  # innermost frames per thread
+STACKS_EVERY = 5.0  # seconds between two logs with stacks (many slow at once, e.g. the database down)
 
 
 class StallWatch:
@@ -28,6 +29,7 @@ class StallWatch:
         self.inflight: dict[int, tuple[float, dict]] = {}  # request key -> (start, its ASGI scope)
         self.reported: set[int] = set()
         self.gaps = 0  # ticks that came late by gap_seconds or more (tests and the log)
+        self._stacks_at = -STACKS_EVERY
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
 
@@ -77,6 +79,11 @@ class StallWatch:
         self.reported.update(key for key, _, _ in slow)
         requests = ", ".join(f"{scope.get('method', '?')} {scope.get('path', '')} ({now - started:.2f} s)"
                              for _, started, scope in slow)
+        if now - self._stacks_at < STACKS_EVERY:
+            log.warning("slow requests still running: %s; %d in flight in all (threads as above)",
+                        requests, len(self.inflight))
+            return
+        self._stacks_at = now
         log.warning("slow requests still running: %s; %d in flight in all; threads:\n%s",
                     requests, len(self.inflight), thread_stacks())
 

@@ -281,9 +281,10 @@ class ChangeFollower:
         return self
 
     def stop(self) -> None:
+        """Does not wait out a training in progress: the thread only reads, and is a daemon."""
         self._stop.set()
         if self._thread is not None:
-            self._thread.join(timeout=30)
+            self._thread.join(timeout=2)
 
     def _run(self) -> None:
         while not self._stop.wait(self.interval):

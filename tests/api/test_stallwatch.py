@@ -72,3 +72,19 @@ def test_the_service_runs_its_stall_watch_outermost():
         watch = app.user_middleware[0].kwargs["watch"]
         assert watch._thread is not None and watch._thread.is_alive()
     assert not watch._thread.is_alive()  # stopped with the app
+
+
+def test_stacks_are_logged_at_most_every_few_seconds(caplog):
+    watch = StallWatch(slow_seconds=1.0)
+    caplog.set_level(logging.INFO, logger="app.stall")
+    for k in range(3):
+        watch.began(k, {"method": "GET", "path": f"/r{k}"})
+    watch.inflight = {k: (100.0 + k, scope) for k, (_, scope) in watch.inflight.items()}
+    watch.check(101.5)  # /r0 slow: with stacks
+    watch.check(102.5)  # /r1 slow 1 s later: named, no stacks
+    watch.check(106.6)  # /r2 slow 5.1 s after the stacks: with stacks again
+    lines = [r.getMessage() for r in caplog.records]
+    assert len(lines) == 3
+    assert "GET /r0" in lines[0] and "; threads:" in lines[0]
+    assert "GET /r1" in lines[1] and "; threads:" not in lines[1] and "threads as above" in lines[1]
+    assert "GET /r2" in lines[2] and "; threads:" in lines[2]
