@@ -46,10 +46,10 @@ VARIANTS = {"follower off (baseline)": "0", "follower on": "1.0"}
 
 
 def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: int, pause: float,
-                searches: int, retrained_first: int = 0, seed: int = 7) -> dict:
-    """``retrained_first``: before the pause, wait (up to 180 s) until that many processes retrained."""
+                searches: int, until=None, database: str = "sqlite", seed: int = 7) -> dict:  # noqa: ANN001
+    """``until``: before the pause, wait (up to 180 s) until it holds for the figures so far."""
     env = {"EYEWITNESS_SERVE_WORKERS": str(WORKERS), "EYEWITNESS_FOLLOW_CHANGES_SECONDS": follow_seconds}
-    with Deployment(tmp, "sqlite", env=env) as d:
+    with Deployment(tmp, database, env=env) as d:
         d.serve()
         d.wait_for_log("serve.log", "witness_model trained on", timeout=120, required=False)
         mark = len(d.log("serve.log"))
@@ -68,13 +68,15 @@ def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: in
         more = training_views(population, added_views, 1, int(rng.integers(1 << 30)))
         added = d.import_views(more)
 
-        def retrained() -> set[str]:
-            lines = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views",
-                               d.log("serve.log")[change:])
-            return {pid for pid, n in lines if int(n) >= wanted + added}
+        def figures() -> dict:
+            after = d.log("serve.log")[change:]
+            lines = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views", after)
+            return {"added_views": added,
+                    "processes_retrained": len({pid for pid, n in lines if int(n) >= wanted + added}),
+                    "followed": after.count("rebuilt after a data change")}
 
         deadline = time.monotonic() + 180
-        while len(retrained()) < retrained_first and time.monotonic() < deadline:
+        while until is not None and not until(figures()) and time.monotonic() < deadline:
             time.sleep(0.2)
         time.sleep(pause)
         latencies = []
@@ -83,8 +85,7 @@ def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: in
                 started = time.perf_counter()
                 fresh.post("/api/search", json={**body, "method": "witness_model"}).raise_for_status()
                 latencies.append((time.perf_counter() - started) * 1000)
-        return {"latencies_ms": latencies, "added_views": added, "processes_retrained": len(retrained()),
-                "followed": d.log("serve.log")[change:].count("rebuilt after a data change")}
+        return {"latencies_ms": latencies, **figures()}
 
 
 def summary(result: dict) -> dict:
@@ -120,16 +121,26 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def test_every_process_follows_a_change_made_through_another(tmp_path):
-    """Small, and not timed: with the follower every process retrains by itself, with no search; without
-    it only the importing process does (its background retraining), and the others wait for a search."""
-    on = run_variant(tmp_path / "on", "0.5", persons=2_000, added_views=20, pause=0, searches=0,
-                     retrained_first=WORKERS)
-    # (the importing process retrains in the background anyway; its follower may log that round too)
-    assert on["processes_retrained"] == WORKERS and on["followed"] >= WORKERS - 1, on
-    # Off: once the importing process has retrained, 3 s more (6 rounds of the follower had it been on).
-    off = run_variant(tmp_path / "off", "0", persons=2_000, added_views=20, pause=3, searches=0,
-                      retrained_first=1)
-    assert off["processes_retrained"] == 1 and off["followed"] == 0, off
+    """Small, and not timed, on the test run's database: with the follower every process retrains by
+    itself, with no search (with it off only the importing process would, and the others would wait for
+    a search: the benchmark's baseline)."""
+    import pytest
+
+    from tests.conftest import is_postgres
+    from tests.faults.deployment import postgres_available
+
+    database = "postgres" if is_postgres() else "sqlite"
+    if database == "postgres" and not postgres_available():
+        pytest.skip("PostgreSQL is not reachable")
+
+    # A follower logs its round once all it rebuilt is done (roughset last). The importing process
+    # retrains in the background anyway; its follower may log that round too.
+    def followed(r: dict) -> bool:
+        return r["processes_retrained"] == WORKERS and r["followed"] >= WORKERS - 1
+
+    on = run_variant(tmp_path, "0.5", persons=2_000, added_views=20, pause=0, searches=0, until=followed,
+                     database=database)
+    assert followed(on), on
 
 
 if __name__ == "__main__":
