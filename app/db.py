@@ -24,6 +24,7 @@ from sqlalchemy.exc import DisconnectionError, OperationalError
 from sqlalchemy.orm import DeclarativeBase, Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
+from app.common.periodic import Periodic
 from app.config import get_settings
 
 log = logging.getLogger("app.db")
@@ -102,7 +103,7 @@ def write_gate(path: str, timeout: float = 30.0) -> WriteGate:
 SLOW_CHECKPOINT_SECONDS = 0.1
 
 
-class WalCheckpointer:
+class WalCheckpointer(Periodic):
     """Keeps a busy SQLite database's write-ahead log short, off the request path.
 
     SQLite's own checkpoint runs inside the commit that crosses 1,000 pages, i.e. while the write gate
@@ -116,23 +117,14 @@ class WalCheckpointer:
     finish in time it gives up until the next round; nothing waits on it.
     """
 
+    thread_name = "wal-checkpoint"
+
     def __init__(self, path: str, gate: WriteGate, *, limit_bytes: int = 8 << 20, interval: float = 0.5,
                  reader_wait: float = 0.1):
+        super().__init__(interval)
         self.path, self.gate = path, gate
-        self.limit_bytes, self.interval, self.reader_wait = limit_bytes, interval, reader_wait
+        self.limit_bytes, self.reader_wait = limit_bytes, reader_wait
         self.checkpoints = 0  # completed TRUNCATE checkpoints (tests and the log)
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
-
-    def start(self) -> WalCheckpointer:
-        self._thread = threading.Thread(target=self._run, name="wal-checkpoint", daemon=True)
-        self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=5)
 
     def wal_bytes(self) -> int:
         try:
@@ -140,13 +132,12 @@ class WalCheckpointer:
         except FileNotFoundError:
             return 0
 
-    def _run(self) -> None:
-        while not self._stop.wait(self.interval):
-            if self.wal_bytes() > self.limit_bytes:
-                try:
-                    self.checkpoint()
-                except Exception:  # noqa: BLE001 - a database gone or locked now is tried again next round
-                    log.warning("WAL checkpoint of %s failed", self.path, exc_info=True)
+    def round(self) -> None:
+        if self.wal_bytes() > self.limit_bytes:
+            try:
+                self.checkpoint()
+            except Exception:  # noqa: BLE001 - a database gone or locked now is tried again next round
+                log.warning("WAL checkpoint of %s failed", self.path, exc_info=True)
 
     def checkpoint(self) -> bool:
         """One TRUNCATE checkpoint; True when the log was emptied."""

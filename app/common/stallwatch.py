@@ -15,6 +15,8 @@ import threading
 import time
 import traceback
 
+from app.common.periodic import Periodic
+
 log = logging.getLogger("app.stall")
 SLOW_SECONDS = 1.0
 GAP_SECONDS = 0.5
@@ -22,26 +24,22 @@ STACK_FRAMES = 12  # innermost frames per thread
 STACKS_EVERY = 5.0  # seconds between two logs with stacks (many slow at once, e.g. the database down)
 
 
-class StallWatch:
+class StallWatch(Periodic):
+    thread_name = "stall-watch"
+
     def __init__(self, *, slow_seconds: float = SLOW_SECONDS, gap_seconds: float = GAP_SECONDS,
                  tick: float = 0.1):
+        super().__init__(tick)
         self.slow_seconds, self.gap_seconds, self.tick = slow_seconds, gap_seconds, tick
         self.inflight: dict[int, tuple[float, dict]] = {}  # request key -> (start, its ASGI scope)
         self.reported: set[int] = set()
         self.gaps = 0  # ticks that came late by gap_seconds or more (tests and the log)
         self._stacks_at = -STACKS_EVERY
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
+        self._last_tick = 0.0
 
     def start(self) -> StallWatch:
-        self._thread = threading.Thread(target=self._run, name="stall-watch", daemon=True)
-        self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=5)
+        self._last_tick = time.monotonic()
+        return super().start()
 
     def began(self, key: int, scope: dict) -> float:
         started = time.monotonic()
@@ -55,12 +53,10 @@ class StallWatch:
             self.reported.discard(key)
             log.warning("the slow request above finished after %.2f s", took)
 
-    def _run(self) -> None:
-        last = time.monotonic()
-        while not self._stop.wait(self.tick):
-            now = time.monotonic()
-            self.observe(now, last)
-            last = now
+    def round(self) -> None:
+        now = time.monotonic()
+        self.observe(now, self._last_tick)
+        self._last_tick = now
 
     def observe(self, now: float, last: float) -> None:
         """One tick at ``now``, the previous one at ``last`` (monotonic seconds)."""

@@ -23,6 +23,7 @@ from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
 from app.common import gcwatch, versions
+from app.common.periodic import Periodic
 from app.persons.models import Person
 from app.search.gallery import FACIAL_KEYS, GENDER_CODES, Gallery, TrainingViews, encode_description
 from app.search.methods import METHODS, Method, Ranking, create_method
@@ -255,7 +256,7 @@ class SearchEngine:
                                                             if getattr(factory, "learned", False)])
 
 
-class ChangeFollower:
+class ChangeFollower(Periodic):
     """Keeps this process's gallery and models current, off the request path.
 
     A change made through one server process (an import, an edit) is seen by the others only when a
@@ -268,34 +269,24 @@ class ChangeFollower:
     waits for it, as before.
     """
 
+    thread_name = "follow-changes"
+    join_seconds = 2.0  # stop() does not wait out a training: the thread only reads, and is a daemon
+
     def __init__(self, engine: SearchEngine, session_factory, interval: float):  # noqa: ANN001
-        self.engine, self.session_factory, self.interval = engine, session_factory, interval
+        super().__init__(interval)
+        self.engine, self.session_factory = engine, session_factory
         self.rebuilds = 0  # rounds that found something stale and rebuilt it (tests and the log)
         self._failing = False
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
 
-    def start(self) -> ChangeFollower:
-        self._thread = threading.Thread(target=self._run, name="follow-changes", daemon=True)
-        self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        """Does not wait out a training in progress: the thread only reads, and is a daemon."""
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=2)
-
-    def _run(self) -> None:
-        while not self._stop.wait(self.interval):
-            try:
-                self.follow()
-                self._failing = False
-            except Exception:  # noqa: BLE001 - the database down now is tried again next round
-                if not self._failing:  # logged once per outage, not every round
-                    log.warning("following data changes failed; retrying every %.1f s", self.interval,
-                                exc_info=True)
-                self._failing = True
+    def round(self) -> None:
+        try:
+            self.follow()
+            self._failing = False
+        except Exception:  # noqa: BLE001 - the database down now is tried again next round
+            if not self._failing:  # logged once per outage, not every round
+                log.warning("following data changes failed; retrying every %.1f s", self.interval,
+                            exc_info=True)
+            self._failing = True
 
     def follow(self) -> list[str]:
         """One round: what it rebuilt ("gallery" and method names)."""
