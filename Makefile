@@ -6,6 +6,10 @@ BIN := $(VENV)/bin
 PORT ?= 8000
 # A floor on collected tests: a suite that silently collects nothing (or a tenth of itself) fails.
 MIN_TESTS ?= 150
+# Two pytest-xdist workers (this machine kind has 2 cores), each test file kept whole on one of them; the
+# tests marked `serial` (they restart PostgreSQL) then run alone.
+PYTEST_PARALLEL = $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile
+TEST_WORKERS ?= 2
 DATABASE_URL ?=
 TEST_DATABASE_URL ?=
 export PORT DATABASE_URL TEST_DATABASE_URL
@@ -21,11 +25,12 @@ run: $(VENV)/.installed frontend/dist/index.html
 	$(BIN)/python -m app serve --port $(PORT)
 
 test: $(VENV)/.installed frontend/dist/index.html chromium
-	$(BIN)/python -m pytest --min-tests=$(MIN_TESTS)
+	$(PYTEST_PARALLEL) -m "not serial" --min-tests=$(MIN_TESTS)
+	$(BIN)/python -m pytest -m serial --min-tests=1
 
 test-pg: $(VENV)/.installed frontend/dist/index.html chromium
-	TEST_DATABASE_URL=$${TEST_DATABASE_URL:-postgresql+psycopg://postgres@127.0.0.1:5432/test} \
-	  $(BIN)/python -m pytest --min-tests=$(MIN_TESTS)
+	export TEST_DATABASE_URL=$${TEST_DATABASE_URL:-postgresql+psycopg://postgres@127.0.0.1:5432/test}; \
+	  $(PYTEST_PARALLEL) -m "not serial" --min-tests=$(MIN_TESTS) && $(BIN)/python -m pytest -m serial --min-tests=1
 
 $(VENV)/.installed: pyproject.toml requirements.lock
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)

@@ -4,6 +4,10 @@ The database is real: SQLite by default, PostgreSQL when TEST_DATABASE_URL says 
 It is migrated once per run; each API test then runs inside one outer transaction that is rolled back,
 so tests never see each other's rows. Tests that need real commits across processes (worker, browser)
 make their own database instead.
+
+`make test` runs the suite in two pytest-xdist workers (files kept whole on one worker, so module
+fixtures are built once); each worker has its own database. Tests marked `serial` change what both
+workers share (they restart PostgreSQL) and run alone afterwards.
 """
 
 from __future__ import annotations
@@ -19,7 +23,26 @@ import pytest
 pytest_plugins = ["tests.api_fixtures"]
 
 _TMP = Path(tempfile.mkdtemp(prefix="eyewitness-tests-"))
+
+
+def _worker_database(url: str, worker: str) -> str:
+    """The PostgreSQL database of one pytest-xdist worker (`test` -> `test_gw0`), created when missing: each
+    worker migrates and resets its own, as each worker's SQLite file is its own temporary file."""
+    import psycopg
+
+    admin = url.replace("postgresql+psycopg://", "postgresql://", 1)
+    base, name = admin.rsplit("/", 1)
+    name = f"{name}_{worker}"
+    with psycopg.connect(admin, autocommit=True) as conn:
+        if conn.execute("SELECT 1 FROM pg_database WHERE datname = %s", (name,)).fetchone() is None:
+            conn.execute(f'CREATE DATABASE "{name}"')
+    return url.rsplit("/", 1)[0] + "/" + name
+
+
 TEST_DATABASE_URL = os.environ.get("TEST_DATABASE_URL") or f"sqlite:///{_TMP / 'test.db'}"
+if TEST_DATABASE_URL.startswith("postgres") and os.environ.get("PYTEST_XDIST_WORKER"):
+    TEST_DATABASE_URL = _worker_database(TEST_DATABASE_URL, os.environ["PYTEST_XDIST_WORKER"])
+    os.environ["TEST_DATABASE_URL"] = TEST_DATABASE_URL  # (the deployment helpers read it)
 os.environ["DATABASE_URL"] = TEST_DATABASE_URL
 os.environ["EYEWITNESS_DATA_DIR"] = str(_TMP / "var")
 os.environ["EYEWITNESS_ENVIRONMENT"] = "test"

@@ -48,6 +48,7 @@ def _cluster_version() -> str | None:
 VERSION = _cluster_version()
 
 pytestmark = [
+    pytest.mark.serial,  # the restart would cut the other workers' connections too
     pytest.mark.slow,
     pytest.mark.postgres,
     pytest.mark.skipif(not is_postgres(), reason="restarts PostgreSQL: runs when TEST_DATABASE_URL is PostgreSQL"),
