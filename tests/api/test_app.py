@@ -54,3 +54,54 @@ def test_settle_leaves_long_lived_objects_out_and_still_frees_replaced_ones():
         assert alive() is None  # ...until the next settle unfreezes and collects
     finally:
         gc.unfreeze()
+
+
+def test_no_path_fits_routes_of_two_routers_so_their_order_only_sets_the_matching_cost():
+    """The routers are included busiest first (app.main.api_routers): moving one earlier changes which
+    route answers a request only if a path fits routes of two routers. Every route's path, its
+    parameters filled in, and every literal path is tried against every other router's routes."""
+    import re
+
+    from starlette.routing import compile_path
+
+    from app.main import api_routers
+
+    routers = api_routers()
+    assert routers[0].routes[0].path.startswith("/api/search")  # the search router is matched first
+    operations = [(n, method, route.path) for n, router in enumerate(routers) for route in router.routes
+                  for method in route.methods]
+    assert len(operations) > 40
+    overlaps = []
+    for n, method, path in operations:
+        concrete = re.sub(r"\{[^}]+\}", "1", path)
+        for m, other_method, other in operations:
+            if m != n and other_method == method and compile_path(other)[0].match(concrete):
+                overlaps.append((method, path, other))
+    assert overlaps == []
+
+
+def test_every_operation_is_still_routed_to_itself():
+    """Each documented operation, its path parameters filled in, reaches its own endpoint."""
+    import re
+
+    from starlette.routing import Match
+
+    from app.main import api_routers
+
+    app = create_app()
+    for router in api_routers():
+        for route in router.routes:
+            for method in route.methods:
+                scope = {"type": "http", "path": re.sub(r"\{[^}]+\}", "1", route.path), "method": method,
+                         "root_path": "", "headers": [], "query_string": b""}
+                found = None
+                for candidate in app.router.routes:
+                    match, child = candidate.matches(scope)
+                    if match == Match.FULL:
+                        found = candidate
+                        break
+                assert found is not None, (method, route.path)
+                if hasattr(found, "_match"):  # an included router: which of its routes fits
+                    _, _, inner, _ = found._match(scope)  # noqa: SLF001 - FastAPI has no public lookup
+                    found = inner
+                assert getattr(found, "endpoint", None) is route.endpoint, (method, route.path, found)
