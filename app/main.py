@@ -230,8 +230,9 @@ def create_app() -> FastAPI:
 
 def api_routers() -> tuple[APIRouter, ...]:
     """The API's routers, busiest first: a request is matched against the routers in this order, and
-    FastAPI 0.163 walks an included router's routes at about 9 us each (POST /api/search, included
-    sixth, cost 0.27 ms of matching). Safe only while no path fits routes of two routers (tested)."""
+    FastAPI 0.163 walks every route of each included router before the next (POST /api/search took
+    96 us to match when included sixth, 13 us first). Safe only while no path fits routes of two
+    routers (tested)."""
     from app.audit.router import router as audit_router
     from app.auth.router import router as auth_router
     from app.calibration.router import router as calibration_router

@@ -31,8 +31,7 @@ def _worker_database(url: str, worker: str) -> str:
     import psycopg
 
     admin = url.replace("postgresql+psycopg://", "postgresql://", 1)
-    base, name = admin.rsplit("/", 1)
-    name = f"{name}_{worker}"
+    name = f"{admin.rsplit('/', 1)[1]}_{worker}"
     with psycopg.connect(admin, autocommit=True) as conn:
         if conn.execute("SELECT 1 FROM pg_database WHERE datname = %s", (name,)).fetchone() is None:
             conn.execute(f'CREATE DATABASE "{name}"')
