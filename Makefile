@@ -8,8 +8,9 @@ PORT ?= 8000
 MIN_TESTS ?= 150
 # Two pytest-xdist workers (this machine kind has 2 cores), each test file kept whole on one of them; the
 # tests marked `serial` (they restart PostgreSQL) then run alone.
-PYTEST_PARALLEL = $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile
 TEST_WORKERS ?= 2
+RUN_TESTS = $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile -m "not serial" --min-tests=$(MIN_TESTS) \
+  && $(BIN)/python -m pytest -m serial --min-tests=1
 DATABASE_URL ?=
 TEST_DATABASE_URL ?=
 export PORT DATABASE_URL TEST_DATABASE_URL
@@ -25,12 +26,10 @@ run: $(VENV)/.installed frontend/dist/index.html
 	$(BIN)/python -m app serve --port $(PORT)
 
 test: $(VENV)/.installed frontend/dist/index.html chromium
-	$(PYTEST_PARALLEL) -m "not serial" --min-tests=$(MIN_TESTS)
-	$(BIN)/python -m pytest -m serial --min-tests=1
+	$(RUN_TESTS)
 
 test-pg: $(VENV)/.installed frontend/dist/index.html chromium
-	export TEST_DATABASE_URL=$${TEST_DATABASE_URL:-postgresql+psycopg://postgres@127.0.0.1:5432/test}; \
-	  $(PYTEST_PARALLEL) -m "not serial" --min-tests=$(MIN_TESTS) && $(BIN)/python -m pytest -m serial --min-tests=1
+	export TEST_DATABASE_URL=$${TEST_DATABASE_URL:-postgresql+psycopg://postgres@127.0.0.1:5432/test}; $(RUN_TESTS)
 
 $(VENV)/.installed: pyproject.toml requirements.lock
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)

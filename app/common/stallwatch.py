@@ -30,7 +30,7 @@ class StallWatch(Periodic):
     def __init__(self, *, slow_seconds: float = SLOW_SECONDS, gap_seconds: float = GAP_SECONDS,
                  tick: float = 0.1):
         super().__init__(tick)
-        self.slow_seconds, self.gap_seconds, self.tick = slow_seconds, gap_seconds, tick
+        self.slow_seconds, self.gap_seconds = slow_seconds, gap_seconds
         self.inflight: dict[int, tuple[float, dict]] = {}  # request key -> (start, its ASGI scope)
         self.reported: set[int] = set()
         self.gaps = 0  # ticks that came late by gap_seconds or more (tests and the log)
@@ -60,7 +60,7 @@ class StallWatch(Periodic):
 
     def observe(self, now: float, last: float) -> None:
         """One tick at ``now``, the previous one at ``last`` (monotonic seconds)."""
-        late = now - last - self.tick
+        late = now - last - self.interval
         if late >= self.gap_seconds:
             self.gaps += 1
             log.warning("this process did not run for %.2f s (one thread held the interpreter, or the "

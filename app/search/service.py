@@ -238,7 +238,9 @@ class SearchEngine:
 
     def stale(self, session: Session) -> tuple[bool, list[str]]:
         """(whether the gallery, which methods' models) a search would rebuild now; only what this
-        process holds: the quickest model to train first."""
+        process holds: the quickest model to train first. Reads nothing while it holds nothing."""
+        if self._gallery is None and not self._models:
+            return False, []
         stamps = versions.current_all(session)
         gallery = self._gallery is not None and self._gallery_stamp != stamps[versions.PERSONS]
         held = sorted(self._models.values(), key=lambda model: model.train_seconds)
@@ -290,8 +292,6 @@ class ChangeFollower(Periodic):
 
     def follow(self) -> list[str]:
         """One round: what it rebuilt ("gallery" and method names)."""
-        if self.engine._gallery is None and not self.engine._models:  # noqa: SLF001 - nothing held yet
-            return []
         session = self.session_factory()
         try:
             gallery, stale = self.engine.stale(session)

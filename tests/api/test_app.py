@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from app.main import create_app
 
 
@@ -56,12 +58,15 @@ def test_settle_leaves_long_lived_objects_out_and_still_frees_replaced_ones():
         gc.unfreeze()
 
 
+def _filled(path: str) -> str:
+    """A route's path with every parameter given the value 1."""
+    return re.sub(r"\{[^}]+\}", "1", path)
+
+
 def test_no_path_fits_routes_of_two_routers_so_their_order_only_sets_the_matching_cost():
     """The routers are included busiest first (app.main.api_routers): moving one earlier changes which
     route answers a request only if a path fits routes of two routers. Every route's path, its
     parameters filled in, and every literal path is tried against every other router's routes."""
-    import re
-
     from starlette.routing import compile_path
 
     from app.main import api_routers
@@ -73,7 +78,7 @@ def test_no_path_fits_routes_of_two_routers_so_their_order_only_sets_the_matchin
     assert len(operations) > 40
     overlaps = []
     for n, method, path in operations:
-        concrete = re.sub(r"\{[^}]+\}", "1", path)
+        concrete = _filled(path)
         for m, other_method, other in operations:
             if m != n and other_method == method and compile_path(other)[0].match(concrete):
                 overlaps.append((method, path, other))
@@ -82,8 +87,6 @@ def test_no_path_fits_routes_of_two_routers_so_their_order_only_sets_the_matchin
 
 def test_every_operation_is_still_routed_to_itself():
     """Each documented operation, its path parameters filled in, reaches its own endpoint."""
-    import re
-
     from starlette.routing import Match
 
     from app.main import api_routers
@@ -92,7 +95,7 @@ def test_every_operation_is_still_routed_to_itself():
     for router in api_routers():
         for route in router.routes:
             for method in route.methods:
-                scope = {"type": "http", "path": re.sub(r"\{[^}]+\}", "1", route.path), "method": method,
+                scope = {"type": "http", "path": _filled(route.path), "method": method,
                          "root_path": "", "headers": [], "query_string": b""}
                 found = None
                 for candidate in app.router.routes:

@@ -18,7 +18,6 @@ waits. With the follower (every second, the default), each process has retrained
 from __future__ import annotations
 
 import argparse
-import re
 import sys
 import tempfile
 import time
@@ -37,6 +36,7 @@ from tests.benchmarks.bench_load import (  # noqa: E402
     views_after_import,
     wait_retrained,
     warm_every_process,
+    warm_processes,
 )
 from tests.faults.deployment import Deployment  # noqa: E402
 
@@ -69,11 +69,8 @@ def run_variant(tmp: Path, follow_seconds: str, *, persons: int, added_views: in
         added = d.import_views(more)
 
         def figures() -> dict:
-            after = d.log("serve.log")[change:]
-            lines = re.findall(r"\[(\d+)\] INFO app\.search: witness_model trained on (\d+) views", after)
-            return {"added_views": added,
-                    "processes_retrained": len({pid for pid, n in lines if int(n) >= wanted + added}),
-                    "followed": after.count("rebuilt after a data change")}
+            return {"added_views": added, "processes_retrained": len(warm_processes(d, change, wanted + added)),
+                    "followed": d.log("serve.log")[change:].count("rebuilt after a data change")}
 
         deadline = time.monotonic() + 180
         while until is not None and not until(figures()) and time.monotonic() < deadline:
