@@ -9,10 +9,11 @@ import pydantic_core
 from fastapi import APIRouter, Response
 from sqlalchemy import select
 from sqlalchemy.orm import Session
+from starlette.concurrency import run_in_threadpool
 
 from app import vocabulary as vocab
 from app.audit.service import commit_insert, record
-from app.auth.deps import Officer, Principal
+from app.auth.deps import Credentials, Officer, OfficerCredentials, Principal
 from app.cases import service as cases
 from app.common.types import PathId, utcnow
 from app.db import ReadSessionDep, SessionDep
@@ -110,9 +111,17 @@ def list_methods(_: Officer) -> list[SearchMethodOut]:
     return [SearchMethodOut(**m) for m in service.methods()]
 
 
+# The two searches authenticate on the thread they search on: one thread hop a search instead of two
+# (Credentials, FINDINGS.md B18).
+
 @router.post("/search", response_model=SearchOut, operation_id="search", responses=responses(404))
-def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, principal: Officer) -> Response:
+async def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, caller: OfficerCredentials) -> Response:
     """Possible matches for one description, or several witnesses' descriptions fused into one ranking."""
+    return await run_in_threadpool(_search, body, session, reader, caller)
+
+
+def _search(body: SearchIn, session: Session, reader: Session, caller: Credentials) -> Response:
+    principal = caller.principal(session, reader)
     if body.case_id is not None:
         cases.get_case(reader, body.case_id, principal)
     descriptions = [d.answers() for d in body.all_descriptions()]
@@ -124,13 +133,18 @@ def search(body: SearchIn, session: SessionDep, reader: ReadSessionDep, principa
 
 @router.post("/cases/{case_id}/search", response_model=SearchOut, operation_id="search_case",
              responses=responses(404))
-def search_case(case_id: PathId, body: CaseSearchIn, session: SessionDep, reader: ReadSessionDep,
-                principal: Officer) -> Response:
+async def search_case(case_id: PathId, body: CaseSearchIn, session: SessionDep, reader: ReadSessionDep,
+                      caller: OfficerCredentials) -> Response:
     """Searches with a case's statements (every current one, or those named), fused into one ranking.
 
     ``overrides`` changes answers for this search only: the thesis's refinement loop, without
     touching the immutable statements.
     """
+    return await run_in_threadpool(_search_case, case_id, body, session, reader, caller)
+
+
+def _search_case(case_id: int, body: CaseSearchIn, session: Session, reader: Session, caller: Credentials) -> Response:
+    principal = caller.principal(session, reader)
     statements = cases.case_statements(reader, case_id, principal, current_only=body.statement_ids is None)
     if body.statement_ids is not None:
         wanted = set(body.statement_ids)
