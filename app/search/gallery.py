@@ -32,6 +32,7 @@ photograph in front of the witness; test case II, shown one day before).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -168,18 +169,18 @@ class Gallery:
 
     def records(self, rows: Sequence[int] | np.ndarray) -> list[dict[str, object]]:
         """Each of ``rows`` back in vocabulary form (None = unknown), read column by column."""
+        columns = self.columns(rows)
+        return [dict(zip(columns, values, strict=True)) for values in zip(*columns.values(), strict=True)]
+
+    def columns(self, rows: Sequence[int] | np.ndarray) -> dict[str, list[object]]:
+        """Per attribute (ATTRIBUTE_KEYS order), the values of ``rows`` in vocabulary form (None = unknown)."""
         rows = np.asarray(rows, dtype=np.int64)
-        gender, age = self.gender[rows].tolist(), self.age[rows].tolist()
-        height = self.height[rows]
-        heights = [round(float(h), 2) if np.isfinite(h) else None for h in height]
-        codes = self.codes[rows].tolist()
-        out = []
-        for i in range(len(rows)):
-            record: dict[str, object] = {"gender": GENDER_LABELS[gender[i]] if gender[i] >= 0 else None,
-                                         "age": age[i] if age[i] >= 0 else None, "height_cm": heights[i]}
-            for j, key in enumerate(FACIAL_KEYS):
-                record[key] = codes[i][j] if codes[i][j] > 0 else None
-            out.append(record)
+        out: dict[str, list[object]] = {
+            "gender": [GENDER_LABELS[g] if g >= 0 else None for g in self.gender[rows].tolist()],
+            "age": [a if a >= 0 else None for a in self.age[rows].tolist()],
+            "height_cm": [round(h, 2) if math.isfinite(h) else None for h in self.height[rows].tolist()]}
+        for key, codes in zip(FACIAL_KEYS, self.codes[rows].T.tolist(), strict=True):
+            out[key] = [c if c > 0 else None for c in codes]
         return out
 
     def subset(self, indices: np.ndarray) -> Gallery:

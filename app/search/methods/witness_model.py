@@ -805,41 +805,51 @@ class WitnessModel(Method):
             if personal.any():
                 values[personal] = self._personal(gallery, cache, key, given, slots[personal], col)
             ll[key] = values
-        # Per attribute once, for all rows: the answer as shown, whether each record agrees, its ratio;
-        # per row only the assembling (a search builds 30 x 10 of these, FINDINGS.md B13).
-        records = gallery.records(rows)
-        per_key = []
+        # Per attribute once, for all rows: the answer as shown, whether each record agrees, its ratio,
+        # and the attribute's entry of every row's explanation; per row only the assembling (a search
+        # builds 30 x 10 of these, FINDINGS.md B13, B18).
+        columns = gallery.columns(rows)
+        keys: list[str] = []
+        entries: list[list[dict[str, Any]]] = []
+        agreements: list[list[bool | None]] = []
+        ratios: list[list[float]] = []
         for key, given in answers.items():
             shown = [GENDER_LABELS[int(a) - 1] if key == "gender" else (int(a) if key != "height_cm" else a)
                      for a, _c, _s in given]
             confidence = (CONFIDENCE_LABELS[given[0][2]] if len(given) == 1
                           else [CONFIDENCE_LABELS[s] for _a, _c, s in given])
-            values = [record[key] for record in records]
+            values = columns[key]
             if key in ("age", "height_cm"):  # within the thesis's +-5 year / +-5 cm window
-                numbers = [float(a) for a in shown]
-                agrees = [None if v is None else all(abs(float(v) - a) <= 5.0 + 1e-3 for a in numbers)
-                          for v in values]
+                low, high = max(float(a) for a in shown) - 5.0 - 1e-3, min(float(a) for a in shown) + 5.0 + 1e-3
+                agrees = [None if v is None else low <= v <= high for v in values]
             elif len(shown) == 1:
                 only = shown[0]
                 agrees = [None if v is None else v == only for v in values]
             else:
                 agrees = [None if v is None else all(a == v for a in shown) for v in values]
-            llr = [round(x, 4) for x in (ll[key] - terms[key][1]).tolist()]
-            per_key.append((key, shown[0] if len(shown) == 1 else shown, confidence, values, agrees, llr))
+            llr = np.round(ll[key] - terms[key][1], 4)  # (one call; round() per value cost 0.1 ms a search)
+            answer = shown[0] if len(shown) == 1 else shown
+            keys.append(key)
+            entries.append([{"answer": answer, "record": v, "agrees": a, "llr": r, "confidence": confidence}
+                            for v, a, r in zip(values, agrees, llr.tolist(), strict=True)])
+            agreements.append(agrees)
+            ratios.append(llr)
         not_used = {k: "unknown or not trusted" for k in ATTRIBUTE_KEYS if k not in answers}
-        posterior = log_posterior.tolist()
+        posterior = np.round(log_posterior, 4).tolist()
+        n = len(rows)
+        by_row = list(zip(*entries, strict=True)) if keys else [()] * n
+        agreed_by_row = list(zip(*agreements, strict=True)) if keys else [()] * n
+        totals = np.round(np.sum(ratios, axis=0), 4).tolist() if keys else [0.0] * n
         out = []
-        for i in range(len(records)):
-            attributes: dict[str, Any] = {key: {"answer": answer, "record": values[i], "agrees": agrees[i],
-                                                "llr": llr[i], "confidence": confidence}
-                                          for key, answer, confidence, values, agrees, llr in per_key}
+        for i in range(n):
+            agreed = agreed_by_row[i]
             out.append({
-                "contributions": attributes,
-                "agreed": [key for key, _a, _c, _v, agrees, _l in per_key if agrees[i] is True],
-                "disagreed": [key for key, _a, _c, _v, agrees, _l in per_key if agrees[i] is False],
+                "contributions": dict(zip(keys, by_row[i], strict=True)),
+                "agreed": [key for key, a in zip(keys, agreed, strict=True) if a is True],
+                "disagreed": [key for key, a in zip(keys, agreed, strict=True) if a is False],
                 "not_used": dict(not_used),
-                "llr_total": round(sum(llr[i] for *_, llr in per_key), 4),
-                "log_posterior": round(posterior[i], 4),
+                "llr_total": totals[i],
+                "log_posterior": posterior[i],
                 "personal_model": bool(personal[i]),
                 "training_views_of_person": int(self._view_counts[slots[i]]) if personal[i] else 0,
             })
