@@ -71,6 +71,24 @@ def test_explanation_names_agreeing_answers_and_llrs_add_up(fitted, small_viewed
     assert math.exp(a["log_posterior"]) == pytest.approx(ranking.scores[0], rel=1e-3)
 
 
+def test_explanations_of_age_height_windows_and_of_no_usable_answer(fitted, small_viewed):
+    gallery = small_viewed.gallery
+    d = small_viewed.test_descriptions[0]
+    ranking = fitted.rank(gallery, [d, d], limit=10)  # two witnesses: each attribute's answer twice
+    for row, e in zip(ranking.indices, ranking.explanations):
+        record = gallery.record(int(row))
+        for key, answer in (("age", d.age), ("height_cm", d.height)):
+            entry = e["contributions"][key]
+            assert entry["record"] == record[key]
+            if record[key] is not None:
+                assert entry["agrees"] == (abs(record[key] - float(answer)) <= 5.0 + 1e-3)
+    # Nothing trusted that the witness answered: every attribute unused, every total an exact 0.
+    only_unknown = encode_description({"gender": "F"})
+    for e in fitted.rank(gallery, [only_unknown], limit=3, trusted=["age"]).explanations:
+        assert e["contributions"] == {} and e["agreed"] == [] and e["llr_total"] == 0
+        assert set(e["not_used"]) == {"gender", "age", "height_cm", *FACIAL_KEYS}
+
+
 def test_two_witnesses_fuse_into_one_better_ranking(small_viewed):
     sim = small_viewed
     from app import simulator

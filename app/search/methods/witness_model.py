@@ -812,7 +812,7 @@ class WitnessModel(Method):
         keys: list[str] = []
         entries: list[list[dict[str, Any]]] = []
         agreements: list[list[bool | None]] = []
-        ratios: list[list[float]] = []
+        ratios: list[np.ndarray] = []
         for key, given in answers.items():
             shown = [GENDER_LABELS[int(a) - 1] if key == "gender" else (int(a) if key != "height_cm" else a)
                      for a, _c, _s in given]
@@ -827,7 +827,7 @@ class WitnessModel(Method):
                 agrees = [None if v is None else v == only for v in values]
             else:
                 agrees = [None if v is None else all(a == v for a in shown) for v in values]
-            llr = np.round(ll[key] - terms[key][1], 4)  # (one call; round() per value cost 0.1 ms a search)
+            llr = np.round(ll[key] - terms[key][1], 4)  # one call per attribute, not a round() per value
             answer = shown[0] if len(shown) == 1 else shown
             keys.append(key)
             entries.append([{"answer": answer, "record": v, "agrees": a, "llr": r, "confidence": confidence}
@@ -839,7 +839,7 @@ class WitnessModel(Method):
         n = len(rows)
         by_row = list(zip(*entries, strict=True)) if keys else [()] * n
         agreed_by_row = list(zip(*agreements, strict=True)) if keys else [()] * n
-        totals = np.round(np.sum(ratios, axis=0), 4).tolist() if keys else [0.0] * n
+        totals = np.round(np.sum(ratios, axis=0), 4).tolist() if keys else [0] * n
         out = []
         for i in range(n):
             agreed = agreed_by_row[i]
