@@ -18,21 +18,15 @@ from tests.api_fixtures import PASSWORD, person_payload
 BODY = {"description": {"gender": "F", "age": 28, "height_cm": 162.0, "face_type": 4}, "method": "query", "limit": 5}
 
 
-def _case(client, headers) -> int:
-    response = client.post("/api/cases", headers=headers, json={"reference": "C-CRED", "title": "t"})
-    assert response.status_code == 201, response.text
-    case_id = response.json()["id"]
-    statement = {"description": BODY["description"], "witness": "W", "viewing_condition": "viewed"}
-    response = client.post(f"/api/cases/{case_id}/statements", headers=headers, json=statement)
-    assert response.status_code == 201, response.text
-    return case_id
-
-
 @pytest.fixture
 def searches(client, officer, analyst):
     """Both searches, as (path, body) for the officer's session."""
     assert client.post("/api/persons", headers=analyst, json=person_payload()).status_code == 201
-    case_id = _case(client, officer)
+    response = client.post("/api/cases", headers=officer, json={"reference": "C-CRED", "title": "t"})
+    assert response.status_code == 201, response.text
+    case_id = response.json()["id"]
+    statement = {"description": BODY["description"], "witness": "W", "viewing_condition": "viewed"}
+    assert client.post(f"/api/cases/{case_id}/statements", headers=officer, json=statement).status_code == 201
     return [("/api/search", BODY), (f"/api/cases/{case_id}/search", {"method": "query", "limit": 5})]
 
 

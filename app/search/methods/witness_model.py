@@ -820,7 +820,8 @@ class WitnessModel(Method):
                           else [CONFIDENCE_LABELS[s] for _a, _c, s in given])
             values = columns[key]
             if key in ("age", "height_cm"):  # within the thesis's +-5 year / +-5 cm window
-                low, high = max(float(a) for a in shown) - 5.0 - 1e-3, min(float(a) for a in shown) + 5.0 + 1e-3
+                numbers = [float(a) for a in shown]  # within every answer's window: inside all of them
+                low, high = max(numbers) - 5.0 - 1e-3, min(numbers) + 5.0 + 1e-3
                 agrees = [None if v is None else low <= v <= high for v in values]
             elif len(shown) == 1:
                 only = shown[0]
