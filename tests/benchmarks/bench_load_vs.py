@@ -66,7 +66,8 @@ def load_run(tree: Path, args: argparse.Namespace, out: Path) -> list[dict[str, 
 def figures(result: dict[str, Any]) -> dict[str, float]:
     mix = result["runs"]["search_mix"]
     per_second = mix["per_second"]
-    return {"per_second": per_second, "server_ms": mix["server_cpu_cores"] / per_second * 1000,
+    server_ms = mix["server_cpu_cores"] / per_second * 1000 if per_second > 0 else math.nan
+    return {"per_second": per_second, "server_ms": server_ms,
             "p99_ms": mix["p99_ms"], "errors": mix["errors"]}
 
 
