@@ -8,6 +8,8 @@ separate `python -m app worker` process: the deployed shape.
 
 from __future__ import annotations
 
+import contextlib
+import itertools
 import os
 import shutil
 import socket
@@ -25,6 +27,9 @@ from tests.conftest import TEST_DATABASE_URL
 from tests.e2e.support import AXE, CHROMIUM, CHROMIUM_ARGS, DESKTOP, DIST, PASSWORD, ROOT, TABLET, Server
 
 
+_SERVERS = itertools.count(1)
+
+
 def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -33,6 +38,14 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="session")
 def server() -> Iterator[Server]:
+    with serving() as running:
+        yield running
+
+
+@contextlib.contextmanager
+def serving(settings: dict[str, str] | None = None) -> Iterator[Server]:
+    """A migrated, seeded server on a fresh database (``settings``: EYEWITNESS_* variables added), stopped
+    and its database dropped afterwards."""
     if not (DIST / "index.html").is_file():
         pytest.fail("frontend/dist is not built: run `make frontend/dist/index.html` (make test does it)")
     tmp = Path(tempfile.mkdtemp(prefix="eyewitness-e2e-"))
@@ -42,7 +55,7 @@ def server() -> Iterator[Server]:
     if postgres:
         import psycopg
 
-        dbname = f"eyewitness_e2e_{os.getpid()}"
+        dbname = f"eyewitness_e2e_{os.getpid()}_{next(_SERVERS)}"  # (two servers may run at once)
         admin = TEST_DATABASE_URL.replace("postgresql+psycopg://", "postgresql://")
         with psycopg.connect(admin, autocommit=True) as conn:
             conn.execute(f'DROP DATABASE IF EXISTS "{dbname}" WITH (FORCE)')
@@ -59,6 +72,7 @@ def server() -> Iterator[Server]:
         "EYEWITNESS_ENVIRONMENT": "development",
         "MUJOCO_GL": env.get("MUJOCO_GL", "disable"),
     })
+    env.update(settings or {})
     python = sys.executable
     log = open(tmp / "server.log", "w")  # noqa: SIM115 - closed at teardown
     for command in (["migrate"], ["seed"]):
@@ -87,7 +101,13 @@ def server() -> Iterator[Server]:
             process.kill()
             pytest.fail(f"the server did not answer /api/health:\n{(tmp / 'server.log').read_text()[-3000:]}")
         time.sleep(0.3)
-    yield Server(url, tmp / "var", process)
+    try:
+        yield Server(url, tmp / "var", process)
+    finally:
+        _stop(process, worker, log, dbname, tmp)
+
+
+def _stop(process, worker, log, dbname, tmp) -> None:  # noqa: ANN001
     for child in (process, worker):
         if child is None:
             continue
