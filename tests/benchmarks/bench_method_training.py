@@ -14,6 +14,7 @@ Rows (each training in a fresh child process, so its peak RSS is its own: interp
   clauses of every pair of views: the exact (quadratic) rough-set training the service ran before issue
   20. Run at ``--exact-sizes``; a size where it does not finish within ``--exact-timeout`` seconds or
   ``--exact-memory-mb`` of address space is reported as such (the child is stopped there);
+  ``roughset`` runs beside it at those sizes too;
 - ``query`` learns nothing (its fit is a no-op): listed for completeness with its fit time.
 The ratio column is the baseline's CPU time / the method's at the same size (roughset rows).
 
@@ -147,7 +148,9 @@ def training_table(sizes: list[int], exact_sizes: list[int], methods: list[str],
                    accuracy_max: int, exact_timeout: float, exact_memory_mb: int, log=print) -> list[dict]:  # noqa: ANN001
     rows: list[dict] = []
     for views in sorted(set(sizes) | set(exact_sizes)):
-        names = ([BASELINE] if views in exact_sizes else []) + (methods if views in sizes else [])
+        # (where the baseline runs, roughset runs beside it whatever the sizes: the ratio needs both)
+        names = ([BASELINE] if views in exact_sizes else []) + (
+            methods if views in sizes else ["roughset"] if "roughset" in methods else [])
         for name in names:
             spec = {"views": views, "method": name, "seed": seed,
                     "test_vectors": test_vectors if views <= accuracy_max else 0}
