@@ -137,14 +137,36 @@ def _witness_tables(acc: np.ndarray, err: np.ndarray) -> np.ndarray:
     return T
 
 
-def _cell_masks(ci: np.ndarray, s: np.ndarray) -> dict[tuple[int, int], np.ndarray]:
-    """Views counted in each (condition, confidence) cell: 0 means "any"."""
-    out = {}
-    for c in range(_N_COND):
-        in_c = np.ones(len(ci), bool) if c == 0 else ci == c
-        for s_ in range(3):
-            out[(c, s_)] = in_c if s_ == 0 else in_c & (s == s_)
-    return out
+class _Groups:
+    """The training views' (condition, confidence, answer) groups, once per fit: every sum the witness
+    M-step needs is a sum of these groups' responsibility rows, so each EM iteration reads the (views,
+    K+1) responsibilities once instead of once per cell and answer value. ``order`` sorts the views
+    by group; the fit keeps them in that order, so the groups are consecutive rows."""
+
+    def __init__(self, ci: np.ndarray, s: np.ndarray, a: np.ndarray, K1: int):
+        key = (ci * 3 + s) * K1 + a
+        self.order = np.argsort(key, kind="stable")
+        ordered = key[self.order]
+        self.starts = np.flatnonzero(np.r_[True, ordered[1:] != ordered[:-1]]) if len(key) else np.zeros(0, np.int64)
+        first = ordered[self.starts]
+        self.cond, self.conf, self.answer = first // (3 * K1), (first // K1) % 3, first % K1
+        self.K1 = K1
+
+    def sums(self, resp: np.ndarray) -> np.ndarray:
+        """G[c, s, a] = the sum of the responsibility rows (views in ``order``) of the views in condition
+        c, confidence s, answer a (conditions and confidences as coded: 0 = not stated)."""
+        G = np.zeros((_N_COND, 3, self.K1, self.K1))
+        if len(self.starts):
+            G[self.cond, self.conf, self.answer] = np.add.reduceat(resp, self.starts, axis=0)
+        return G
+
+
+def _cell_sums(G: np.ndarray, cell: tuple[int, int]) -> np.ndarray:
+    """(answer, perceived) sums over the views counted in ``cell`` (condition, confidence; 0 = "any")."""
+    c, s_ = cell
+    part = G if c == 0 else G[c:c + 1]
+    part = part.sum(axis=0)
+    return part.sum(axis=0) if s_ == 0 else part[s_]
 
 
 def _fit_latent(k: int, r_person: np.ndarray, slot: np.ndarray, a: np.ndarray, ci: np.ndarray,
@@ -152,9 +174,11 @@ def _fit_latent(k: int, r_person: np.ndarray, slot: np.ndarray, a: np.ndarray, c
     key, size = CATEGORICAL_KEYS[k], CATEGORICAL_SIZES[k]
     m, K1 = len(r_person), size + 1
     known = a > 0
-    slot, a, ci, s = slot[known], a[known].astype(np.int64), ci[known], s[known].astype(np.int64)
+    slot, a, ci, s = slot[known], a[known].astype(np.int64), ci[known].astype(np.int64), s[known].astype(np.int64)
+    groups = _Groups(ci, s, a, K1)
+    slot, a, ci, s = slot[groups.order], a[groups.order], ci[groups.order], s[groups.order]
     r_view = r_person[slot].astype(np.int64)
-    cells = _cell_masks(ci, s)
+    cells = [(c, s_) for c in range(_N_COND) for s_ in range(3)]
     parents = {(c, s_): ((c, 0) if s_ > 0 else (0, 0)) for c in range(_N_COND) for s_ in range(3)}
     e_prior = _off_diagonal_prior(size, key in _ORDINAL)
 
@@ -172,16 +196,17 @@ def _fit_latent(k: int, r_person: np.ndarray, slot: np.ndarray, a: np.ndarray, c
     w = None
     for iterations in range(1, _EM_ITERATIONS + 1):
         # M-step from the current responsibilities (at first: every face read as labelled).
-        acc, err = _m_step_witness(resp, a, cells, parents, e_prior, K1)
+        acc, err = _m_step_witness(groups.sums(resp), cells, parents, e_prior, K1)
         q, F = (q, err[0].copy()) if w is None else _m_step_perception(w, r_person, err[0], K1)
         Q = q[:, None] * np.eye(K1) + (1 - q)[:, None] * F
         Q[0] = record_freq @ Q
         T = _witness_tables(acc, err)
         # E-step: posterior over the perceived value of each person.
         log_w = np.log(np.maximum(Q[r_person.astype(np.int64)], 1e-300))
-        log_t = np.log(np.maximum(T[ci, s, :, a], 1e-300))  # (views, K+1)
+        # (the logarithm of the small table, then gathered per perceived value: (K+1, views) rows)
+        log_t = np.moveaxis(np.log(np.maximum(T, 1e-300)), 2, 0)[:, ci, s, a]
         for j in range(1, K1):
-            log_w[:, j] += np.bincount(slot, weights=log_t[:, j], minlength=m)
+            log_w[:, j] += np.bincount(slot, weights=log_t[j], minlength=m)
         log_w[:, 0] = -np.inf
         top = log_w.max(axis=1, keepdims=True)
         w = np.exp(log_w - top)
@@ -197,16 +222,16 @@ def _fit_latent(k: int, r_person: np.ndarray, slot: np.ndarray, a: np.ndarray, c
     return _Latent(key, size, Q, T, w.astype(np.float32), iterations, log_lik)
 
 
-def _m_step_witness(resp, a, cells, parents, e_prior, K1):
-    """Accuracy per (condition, confidence, perceived value) and error rows per condition."""
-    hit_all = resp[np.arange(len(a)), a]  # responsibility that the answer equals the perceived value
+def _m_step_witness(G, cells, parents, e_prior, K1):
+    """Accuracy per (condition, confidence, perceived value) and error rows per condition, from the
+    group sums ``G`` (``_Groups.sums``)."""
     acc = np.zeros((_N_COND, 3, K1))
     err = np.zeros((_N_COND, K1, K1))
     overall = {}
+    sums = {cell: _cell_sums(G, cell) for cell in cells}
     for cell in sorted(cells, key=lambda x: (x != (0, 0), x[1] > 0)):  # parents first
-        mask = cells[cell]
-        mass = resp[mask].sum(axis=0)
-        hits = np.bincount(a[mask], weights=hit_all[mask], minlength=K1)[:K1]
+        mass = sums[cell].sum(axis=0)  # responsibility of each perceived value
+        hits = np.diagonal(sums[cell]).copy()  # ... that the answer equals it
         parent = parents[cell]
         if cell == (0, 0):
             mean = (hits.sum() + 1.0) / (mass.sum() + 2.0)
@@ -218,12 +243,8 @@ def _m_step_witness(resp, a, cells, parents, e_prior, K1):
         overall[cell] = mean
         acc[cell] = (hits + _PSEUDO * target) / (mass + _PSEUDO)
     for c in range(_N_COND):
-        mask = cells[(c, 0)]
-        off = np.zeros((K1, K1))
-        for value in range(1, K1):
-            sel = mask & (a == value)
-            if sel.any():
-                off[:, value] = resp[sel].sum(axis=0)
+        off = sums[(c, 0)].T.copy()  # [perceived, answer]
+        off[:, 0] = 0.0
         off[np.arange(K1), np.arange(K1)] = 0.0
         parent = e_prior if c == 0 else err[0]
         err[c] = _normalise_rows(off + _PSEUDO * parent)
