@@ -147,7 +147,8 @@ class _Groups:
         key = (ci * 3 + s) * K1 + a
         self.order = np.argsort(key, kind="stable")
         ordered = key[self.order]
-        self.starts = np.flatnonzero(np.r_[True, ordered[1:] != ordered[:-1]]) if len(key) else np.zeros(0, np.int64)
+        self.starts = (np.flatnonzero(np.r_[True, ordered[1:] != ordered[:-1]]) if len(key)
+                       else np.zeros(0, np.int64))
         first = ordered[self.starts]
         self.cond, self.conf, self.answer = first // (3 * K1), (first // K1) % 3, first % K1
         self.K1 = K1
@@ -174,7 +175,8 @@ def _fit_latent(k: int, r_person: np.ndarray, slot: np.ndarray, a: np.ndarray, c
     key, size = CATEGORICAL_KEYS[k], CATEGORICAL_SIZES[k]
     m, K1 = len(r_person), size + 1
     known = a > 0
-    slot, a, ci, s = slot[known], a[known].astype(np.int64), ci[known].astype(np.int64), s[known].astype(np.int64)
+    slot, a = slot[known], a[known].astype(np.int64)
+    ci, s = ci[known].astype(np.int64), s[known].astype(np.int64)
     groups = _Groups(ci, s, a, K1)
     slot, a, ci, s = slot[groups.order], a[groups.order], ci[groups.order], s[groups.order]
     r_view = r_person[slot].astype(np.int64)
