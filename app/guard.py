@@ -42,6 +42,7 @@ _ROUTE_CAPS = tuple((re.compile(pattern), kind) for pattern, kind in (
     (r"/api/(persons|views)/import", "csv"),
     (r"/api/persons/\d+/photos", "photo"),
     (r"/api/sketches", "photo"),
+    (r"/api/faces/search", "photo"),
     (r"/api/roughset/analyze", "analysis"),
     (r"/api/kinematics/(ik|fk)", "analysis"),
     (r"/api/calibration", "analysis"),

@@ -275,6 +275,7 @@ def api_routers() -> tuple[APIRouter, ...]:
     from app.audit.router import router as audit_router
     from app.auth.router import router as auth_router
     from app.calibration.router import router as calibration_router
+    from app.faces.router import router as faces_router
     from app.cases.router import router as cases_router
     from app.kinematics.router import router as kinematics_router
     from app.persons.router import router as persons_router
@@ -285,7 +286,8 @@ def api_routers() -> tuple[APIRouter, ...]:
     from app.views.router import router as views_router
 
     return (search_router, cases_router, persons_router, auth_router, sketches_router, prototypes_router,
-            views_router, roughset_router, audit_router, calibration_router, kinematics_router)
+            views_router, roughset_router, audit_router, calibration_router, kinematics_router,
+            faces_router)
 
 
 def _document_extra_models(app: FastAPI) -> None:

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from . import models
+from . import dlib_models as models
 from .locate import FaceLocation, locate_face
 
 CHIP = 150  # dlib's input size

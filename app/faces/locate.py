@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from . import models
+from . import dlib_models as models
 
 # Mean eye centres over ORL (dlib landmarks, 388 faces), as fractions of the width and height of the
 # whole image and of a detector box; used when no face or no landmarks are found.

@@ -1,47 +1,51 @@
-"""The optional dlib models: the HOG face detector, the 5-point landmark predictor, the ResNet embedder.
-
-dlib (PyPI ``dlib-bin``) and the model files (PyPI ``face_recognition_models``, CC0) are pinned in
-pyproject.toml; without them ``available()`` is False and the callers fall back (whole image as the
-face, canonical eye positions) or refuse (the embedding method). Models load once per process.
-"""
+"""Face enrolment of record photos: the face chosen on each photo and its stored encodings (migration 0006)."""
 
 from __future__ import annotations
 
-import importlib.util
-from functools import lru_cache
-from pathlib import Path
+from datetime import datetime
+from typing import Any
+
+from sqlalchemy import ForeignKey, Integer, LargeBinary, String, Text, UniqueConstraint
+from sqlalchemy.orm import Mapped, mapped_column
+
+from app.common.types import JSONType, UTCDateTime, utcnow
+from app.db import Base
 
 
-def _model_dir() -> Path | None:
-    # Located without importing the package: its __init__ imports pkg_resources.
-    spec = importlib.util.find_spec("face_recognition_models")
-    if spec is None or not spec.submodule_search_locations:
-        return None
-    folder = Path(next(iter(spec.submodule_search_locations))) / "models"
-    return folder if folder.is_dir() else None
+class PhotoFace(Base):
+    """Where the face of a record photo is: every face found, the one enrolled for search, or a warning."""
+
+    __tablename__ = "photo_faces"
+
+    photo_id: Mapped[int] = mapped_column(ForeignKey("person_photos.id"), primary_key=True)
+    person_id: Mapped[int] = mapped_column(ForeignKey("persons.id"), index=True)
+    faces: Mapped[list[Any]] = mapped_column(JSONType)  # every box found, [x, y, w, h], largest first
+    chosen: Mapped[int | None] = mapped_column(Integer, nullable=True)  # index into faces; None: no face
+    eyes: Mapped[list[Any] | None] = mapped_column(JSONType, nullable=True)  # [[x, y], [x, y]] of the chosen face
+    found_by: Mapped[str] = mapped_column(String(16), default="")
+    warning: Mapped[str | None] = mapped_column(Text, nullable=True)
+    enrolled_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)
+    enrolled_by: Mapped[str] = mapped_column(String(64), default="")
 
 
-@lru_cache(maxsize=1)
-def available() -> bool:
-    return importlib.util.find_spec("dlib") is not None and _model_dir() is not None
+class FaceEncoding(Base):
+    """One photo's stored features for one method: a float matrix whose rows are named in ``parts``.
 
+    ``parts`` lists [name, rows] in row order: the condition templates of the embedding, the eyes/nose/
+    mouth descriptor counts of SIFT, or the one ROI of the eigenface methods.
+    """
 
-@lru_cache(maxsize=1)
-def detector() -> object:
-    import dlib
+    __tablename__ = "face_encodings"
+    __table_args__ = (UniqueConstraint("photo_id", "feature"),)
 
-    return dlib.get_frontal_face_detector()
-
-
-@lru_cache(maxsize=1)
-def landmarks5() -> object:
-    import dlib
-
-    return dlib.shape_predictor(str(_model_dir() / "shape_predictor_5_face_landmarks.dat"))
-
-
-@lru_cache(maxsize=1)
-def embedder() -> object:
-    import dlib
-
-    return dlib.face_recognition_model_v1(str(_model_dir() / "dlib_face_recognition_resnet_model_v1.dat"))
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    photo_id: Mapped[int] = mapped_column(ForeignKey("person_photos.id"), index=True)
+    person_id: Mapped[int] = mapped_column(ForeignKey("persons.id"), index=True)
+    feature: Mapped[str] = mapped_column(String(32))  # see app.faces.encoders.FEATURES
+    model_name: Mapped[str] = mapped_column(String(128))
+    model_version: Mapped[str] = mapped_column(String(64))
+    parts: Mapped[list[Any]] = mapped_column(JSONType)
+    dim: Mapped[int] = mapped_column(Integer)
+    dtype: Mapped[str] = mapped_column(String(8))  # numpy dtype of ``data``: float32 or uint8
+    data: Mapped[bytes] = mapped_column(LargeBinary)
+    created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)

@@ -13,6 +13,8 @@ from app.common.types import MAX_ID, PathId
 from app.config import get_settings
 from app.db import ReadScopeDep, SessionDep
 from app.errors import InvalidInput, NotFound, responses
+from app.faces import service as faces
+from app.faces.schemas import FaceChoice, PhotoEnrolledOut
 from app.persons import repository, service
 from app.persons.schemas import (
     ImportResult,
@@ -21,7 +23,6 @@ from app.persons.schemas import (
     PersonPage,
     PersonUpdate,
     PersonVersionOut,
-    PhotoOut,
 )
 
 router = APIRouter(prefix="/api/persons", tags=["persons"])
@@ -132,17 +133,45 @@ def person_history(person_id: PathId, session: SessionDep, principal: Analyst) -
             for v in repository.versions(session, person_id)]
 
 
-@router.post("/{person_id}/photos", response_model=PhotoOut, status_code=201, operation_id="add_person_photo",
-             responses=responses(404, 413, 415))
+def _enrolled(row, outcome: dict) -> PhotoEnrolledOut:  # noqa: ANN001
+    return PhotoEnrolledOut(id=row.id, content_type=row.content_type, width=row.width, height=row.height,
+                            size_bytes=row.size_bytes, url=f"/api/persons/{row.person_id}/photos/{row.id}",
+                            **outcome)
+
+
+@router.post("/{person_id}/photos", response_model=PhotoEnrolledOut, status_code=201,
+             operation_id="add_person_photo", responses=responses(404, 413, 415))
 def add_photo(person_id: PathId, session: SessionDep, principal: Analyst,
-              photo: Annotated[UploadFile, File(description="JPEG, PNG or WebP")]) -> PhotoOut:
+              photo: Annotated[UploadFile, File(description="JPEG, PNG or WebP")]) -> PhotoEnrolledOut:
+    """Stores the photo and enrols its face for face search (the largest, when there are several;
+    ``face: null`` with a warning when there is none: the photo is stored all the same)."""
     limit = get_settings().max_photo_bytes
     data = photo.file.read(limit + 1)
     if not data:
         raise InvalidInput("photo: the uploaded file is empty.", {"field": "photo"})
     row = service.add_photo(session, person_id, data, principal.actor)
-    return PhotoOut(id=row.id, content_type=row.content_type, width=row.width, height=row.height,
-                    size_bytes=row.size_bytes, url=f"/api/persons/{person_id}/photos/{row.id}")
+    return _enrolled(row, faces.enrol_photo(session, row, principal.actor))
+
+
+@router.get("/{person_id}/photos/{photo_id}/face", response_model=PhotoEnrolledOut,
+            operation_id="get_person_photo_face", responses=responses(404))
+def get_photo_face(person_id: PathId, photo_id: PathId, session: SessionDep, principal: Officer) -> PhotoEnrolledOut:
+    """The faces found on a stored photo and the one enrolled for search."""
+    row = repository.photo(session, person_id, photo_id)
+    if row is None:
+        raise NotFound(f"no photo {photo_id} on person {person_id}")
+    return _enrolled(row, faces.enrolment_of(session, photo_id))
+
+
+@router.put("/{person_id}/photos/{photo_id}/face", response_model=PhotoEnrolledOut,
+            operation_id="choose_person_photo_face", responses=responses(404))
+def choose_photo_face(person_id: PathId, photo_id: PathId, session: SessionDep, principal: Analyst,
+                      body: FaceChoice) -> PhotoEnrolledOut:
+    """Enrols another face found on the photo (by its index in ``faces`` or a box around it)."""
+    if (body.face is None) == (body.box is None):
+        raise InvalidInput("send face (an index into faces) or box, one of them", {"field": "face"})
+    outcome = faces.choose_face(session, person_id, photo_id, principal.actor, face=body.face, box=body.box)
+    return _enrolled(repository.photo(session, person_id, photo_id), outcome)
 
 
 @router.get("/{person_id}/photos/{photo_id}", operation_id="get_person_photo", response_class=Response,

@@ -1,0 +1,132 @@
+"""A photo's faces and the features each face method stores (enrolment), and the same for a probe.
+
+Faces: dlib's HOG detector on the photo, then on the photo with a replicated border (tight crops); a
+photo at most ``CROP_SIDE`` px on its longer side in which neither finds a face is taken as an
+already cropped face (ORL, a CCTV crop), placed as ``locate.locate_face`` places it. A larger photo
+with no face found has none. Photos are worked on at most ``WORK_SIDE`` px on their longer side (HOG
+upsampled on a 12-megapixel photo costs seconds); boxes are given back in the photo's own pixels.
+
+Features (``FEATURES``), one matrix per photo and feature, its rows named by ``parts``:
+- ``embedding``: the dlib ResNet templates of ``embedding.Templates`` (clean and each condition), 128-D;
+- ``roi``: the eye-placed 64 x 80 ROI of section 5.2 (uint8), which ``pca`` and ``half_pca`` fit on;
+- ``sift``: the SIFT descriptors of the eyes, nose and mouth windows of the eye-aligned face (5.3).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib.metadata import PackageNotFoundError, version
+
+import cv2
+import numpy as np
+
+from . import components, dlib_models, embedding, half_face
+from .locate import FaceLocation, detect_faces, eyes_from_landmarks, landmarks, locate_face
+
+CROP_SIDE = 256
+WORK_SIDE = 1000
+
+
+def _package_version(name: str) -> str:
+    try:
+        return version(name)
+    except PackageNotFoundError:
+        return "absent"
+
+
+def model_versions() -> dict[str, tuple[str, str]]:
+    """(model name, version) per feature: a stored encoding of another version is re-encoded."""
+    return {
+        "embedding": (f"dlib_face_recognition_resnet_model_v1, {len(embedding.TEMPLATE_CONDITIONS)} matched templates",
+                      f"{_package_version('face_recognition_models')}+dlib{_package_version('dlib-bin')}+t1"),
+        "roi": (f"eye-placed ROI {half_face.CROP[0]}x{half_face.CROP[1]}, {half_face.ROI_WIDTH} eye distances",
+                "1"),
+        "sift": ("OpenCV SIFT on eyes/nose/mouth windows of the eye-aligned 200x200 face",
+                 f"opencv{cv2.__version__}+w1"),
+    }
+
+
+FEATURES = ("embedding", "roi", "sift")
+
+
+@dataclass(frozen=True)
+class Encoded:
+    parts: list[list]  # [[name, rows], ...]
+    matrix: np.ndarray  # (rows, dim)
+
+
+@dataclass(frozen=True)
+class FoundFaces:
+    """Every face found in a photo (working-image coordinates), largest first, and how."""
+
+    work: np.ndarray  # the grey working image
+    scale: float  # working pixels per photo pixel
+    locations: list[FaceLocation]
+
+    def box_in_photo(self, k: int) -> list[int]:
+        x, y, w, h = self.locations[k].box
+        height, width = self.work.shape
+        x0, y0 = max(0, x), max(0, y)
+        x1, y1 = min(width, x + w), min(height, y + h)
+        return [int(round(v / self.scale)) for v in (x0, y0, x1 - x0, y1 - y0)]
+
+    def boxes(self) -> list[list[int]]:
+        return [self.box_in_photo(k) for k in range(len(self.locations))]
+
+
+def working_image(grey: np.ndarray) -> tuple[np.ndarray, float]:
+    side = max(grey.shape)
+    if side <= WORK_SIDE:
+        return grey, 1.0
+    scale = WORK_SIDE / side
+    size = (max(1, round(grey.shape[1] * scale)), max(1, round(grey.shape[0] * scale)))
+    return cv2.resize(grey, size, interpolation=cv2.INTER_AREA), scale
+
+
+def _at_box(image: np.ndarray, box: tuple[int, int, int, int], found_by: str) -> FaceLocation:
+    if not dlib_models.available():
+        return locate_face(image)
+    points = landmarks(image, box)
+    return FaceLocation(tuple(int(v) for v in box), eyes_from_landmarks(points), points, found_by)
+
+
+def find_faces(grey: np.ndarray) -> FoundFaces:
+    """Every face of a grey photo (see the module docstring for the order of attempts)."""
+    work, scale = working_image(grey)
+    boxes = detect_faces(work)
+    found_by = "detector"
+    if not boxes:
+        h, w = work.shape
+        pad = int(round(0.25 * max(h, w)))
+        padded = cv2.copyMakeBorder(work, pad, pad, pad, pad, cv2.BORDER_REPLICATE)
+        boxes = [(x - pad, y - pad, bw, bh) for x, y, bw, bh in detect_faces(padded)]
+        found_by = "detector_padded"
+    if boxes:
+        return FoundFaces(work, scale, [_at_box(work, box, found_by) for box in boxes])
+    if max(grey.shape) <= CROP_SIDE:
+        return FoundFaces(work, scale, [locate_face(work)])
+    return FoundFaces(work, scale, [])
+
+
+def encode(work: np.ndarray, location: FaceLocation, features: tuple[str, ...] = FEATURES) -> dict[str, Encoded]:
+    """The stored features of one face (``work`` as ``find_faces`` gave it)."""
+    out: dict[str, Encoded] = {}
+    if "embedding" in features and embedding.available():
+        templates = embedding.Templates.enrol(work, location)
+        names = list(embedding.TEMPLATE_CONDITIONS)
+        out["embedding"] = Encoded([[n, 1] for n in names],
+                                   np.stack([templates.vectors[n] for n in names]).astype(np.float32))
+    if "roi" in features:
+        roi, _ = half_face.crop_face(work, location)
+        out["roi"] = Encoded([["whole", 1]], roi.reshape(1, -1).astype(np.uint8))
+    if "sift" in features:
+        descriptors = sift_windows(work, location)
+        out["sift"] = Encoded([[n, len(d)] for n, d in descriptors.items()],
+                              np.concatenate(list(descriptors.values())).astype(np.float32))
+    return out
+
+
+def sift_windows(work: np.ndarray, location: FaceLocation) -> dict[str, np.ndarray]:
+    aligned = components.align_face(work, location.eyes)
+    return {name: components.sift_descriptors(components.component(aligned, name))
+            for name in components.COMPONENTS}

@@ -1,0 +1,60 @@
+"""A probe photo fused with witness descriptions into one ranking.
+
+Each ranking's scores are put on one scale, z-scores over the record photos ranked (a person a
+description method filters out takes the lowest description score), and summed with the description's
+weight ``DESCRIPTION_WEIGHT`` (measured on ORL with simulated witnesses: docs/faces.md). The description
+is ranked by ``witness_model`` when its model is ready, else by ``query`` (which never waits).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+DESCRIPTION_WEIGHT = 0.5
+DESCRIPTION_METHODS = ("witness_model", "query")
+
+
+def zscore(values: np.ndarray) -> np.ndarray:
+    values = np.asarray(values, dtype=float)
+    spread = float(values.std())
+    return (values - values.mean()) / spread if spread > 0 else np.zeros_like(values)
+
+
+def fuse(face: np.ndarray, description: np.ndarray, weight: float = DESCRIPTION_WEIGHT) -> np.ndarray:
+    """z(face) + weight * z(description), per record photo (higher is more alike)."""
+    return zscore(face) + weight * zscore(description)
+
+
+def description_scores(gallery_ids: np.ndarray, ranking: Any, person_ids: np.ndarray) -> np.ndarray:
+    """The description ranking's score of each photo's person (the lowest for one it did not rank)."""
+    by_person = {int(gallery_ids[i]): float(s) for i, s in zip(ranking.indices, ranking.scores, strict=True)}
+    floor = min(by_person.values(), default=0.0)
+    return np.array([by_person.get(int(p), floor) for p in person_ids])
+
+
+def with_description(reader: Any, faces: Any, face_scores: np.ndarray,
+                     answers: dict[str, Any]) -> tuple[np.ndarray, dict[int, dict[str, Any]]]:
+    """(fused scores, {person id: what each side gave}) for the photos of ``faces``."""
+    from app.errors import ModelTraining
+    from app.search.gallery import encode_description
+    from app.search.service import ENGINE
+
+    for name in DESCRIPTION_METHODS:
+        try:
+            model, gallery, _current = ENGINE.for_search(reader, name)
+            break
+        except ModelTraining:
+            continue
+    rows = gallery.index_of(np.unique(faces.person_ids))
+    subset = gallery.subset(rows[rows >= 0])
+    ranking = model.method.rank(subset, [encode_description(answers)], limit=max(len(subset), 1))
+    desc = description_scores(subset.ids, ranking, faces.person_ids)
+    fused = fuse(face_scores, desc)
+    # The fused z-sum mapped back into (0, 1) for display: the logistic of the sum.
+    shown = 1.0 / (1.0 + np.exp(-fused))
+    detail = {int(p): {"face_score": round(float(f), 4), "description_score": round(float(d), 4),
+                       "description_method": name, "description_weight": DESCRIPTION_WEIGHT}
+              for p, f, d in zip(faces.person_ids, face_scores, desc, strict=True)}
+    return shown, detail
