@@ -1,5 +1,5 @@
 """python -m app migrate | serve | worker | create-user | seed | evaluate | evaluate-faces | evaluate-liveness |
-audit-verify"""
+faces-reencode | audit-verify"""
 
 from __future__ import annotations
 
@@ -120,6 +120,15 @@ def cmd_evaluate_faces(args: argparse.Namespace) -> None:
     print(json.dumps(report.to_json(), indent=2) if args.json else report.format_table())
 
 
+def cmd_faces_reencode(args: argparse.Namespace) -> None:
+    from app.audit.service import Actor
+    from app.db import get_sessionmaker
+    from app.faces.service import reencode
+
+    counts = reencode(get_sessionmaker(), Actor(None, "faces-reencode"), everything=args.all)
+    print(", ".join(f"{k}: {v}" for k, v in counts.items()))
+
+
 def cmd_evaluate_liveness(args: argparse.Namespace) -> None:
     from app.liveness.evaluation import run_all
 
@@ -216,6 +225,11 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--workers", type=int, default=2, help="processes for the modern method's embeddings")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_evaluate_faces)
+
+    p = sub.add_parser("faces-reencode", help="re-encode record photos whose face encodings are missing or of "
+                       "another model version (after a model change)")
+    p.add_argument("--all", action="store_true", help="every photo, up to date or not")
+    p.set_defaults(func=cmd_faces_reencode)
 
     p = sub.add_parser("evaluate-liveness", help="APCER per attack species and BPCER of each liveness method "
                        "(ISO/IEC 30107-3) on the real videos in ../shared/datasets; stereo on synthetic pairs")

@@ -61,6 +61,13 @@ def seed(force: bool = False) -> str:
             path = directory / name
             if path.exists():
                 report.append(f"{name}: {views.import_csv(session, path.read_bytes(), SYSTEM)} training views")
+    # seed_data/ has no photos; record photos stored before face enrolment existed are enrolled here.
+    from app.db import get_sessionmaker
+    from app.faces.service import reencode
+
+    counts = reencode(get_sessionmaker(), SYSTEM)
+    if counts["encoded"] or counts["no_face"]:
+        report.append(f"record photos enrolled for face search: {counts['encoded']} ({counts['no_face']} without a face)")
     return "\n".join(report)
 
 

@@ -203,3 +203,34 @@ def test_a_description_is_fused_with_the_photo(client, officer, enrolled, orl):
     assert 0 <= fusion["face_score"] <= 1 and fusion["description_score"] is not None
     scores = [r["score"] for r in described.json()["results"]]
     assert scores == sorted(scores, reverse=True)
+
+
+def test_reencode_rewrites_encodings_of_another_model_version(client, analyst, db, orl, monkeypatch):
+    from contextlib import contextmanager
+
+    from sqlalchemy.orm import Session
+
+    from app.audit.service import Actor
+    from app.faces import encoders, service
+
+    person = new_person(client, analyst, "ORL-9")
+    photo_id = upload(client, analyst, person["id"], png(orl_image(orl, 9, 1))).json()["id"]
+    db.expire_all()
+
+    @contextmanager
+    def in_test_transaction():
+        session = Session(bind=db.connection(), join_transaction_mode="create_savepoint", expire_on_commit=False)
+        try:
+            yield session
+        finally:
+            session.close()
+
+    assert service.reencode(in_test_transaction, Actor(None, "test"))["up_to_date"] >= 1
+    current = encoders.model_versions()
+    monkeypatch.setattr(encoders, "model_versions",
+                        lambda: {**current, "roi": (current["roi"][0], "2")})
+    counts = service.reencode(in_test_transaction, Actor(None, "test"))
+    assert counts["encoded"] >= 1
+    db.expire_all()
+    assert db.scalar(select(FaceEncoding.model_version).where(FaceEncoding.photo_id == photo_id,
+                                                              FaceEncoding.feature == "roi")) == "2"
