@@ -35,8 +35,9 @@ def description_scores(gallery_ids: np.ndarray, ranking: Any, person_ids: np.nda
 
 
 def with_description(reader: Any, faces: Any, face_scores: np.ndarray,
-                     answers: dict[str, Any]) -> tuple[np.ndarray, dict[int, dict[str, Any]]]:
-    """(fused scores, {person id: what each side gave}) for the photos of ``faces``."""
+                     descriptions: list[dict[str, Any]]) -> tuple[np.ndarray, dict[int, dict[str, Any]]]:
+    """(fused scores, {person id: what each side gave}) for the photos of ``faces``; several witnesses'
+    descriptions are fused among themselves first, as ``/api/search`` does."""
     from app.errors import ModelTraining
     from app.search.gallery import encode_description
     from app.search.service import ENGINE
@@ -49,12 +50,13 @@ def with_description(reader: Any, faces: Any, face_scores: np.ndarray,
             continue
     rows = gallery.index_of(np.unique(faces.person_ids))
     subset = gallery.subset(rows[rows >= 0])
-    ranking = model.method.rank(subset, [encode_description(answers)], limit=max(len(subset), 1))
+    ranking = model.method.rank(subset, [encode_description(d) for d in descriptions], limit=max(len(subset), 1))
     desc = description_scores(subset.ids, ranking, faces.person_ids)
     fused = fuse(face_scores, desc)
     # The fused z-sum mapped back into (0, 1) for display: the logistic of the sum.
     shown = 1.0 / (1.0 + np.exp(-fused))
     detail = {int(p): {"face_score": round(float(f), 4), "description_score": round(float(d), 4),
-                       "description_method": name, "description_weight": DESCRIPTION_WEIGHT}
+                       "description_method": name, "description_weight": DESCRIPTION_WEIGHT,
+                       "witnesses": len(descriptions)}
               for p, f, d in zip(faces.person_ids, face_scores, desc, strict=True)}
     return shown, detail

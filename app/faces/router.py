@@ -40,12 +40,16 @@ def search_faces(
                                             "/api/search's description, fused with the photo")] = None,
     face: Annotated[int | None, Form(ge=0, le=1000, description="which face of faces to search with; "
                                      "default the largest")] = None,
-    case_id: Annotated[int | None, Form(ge=1, le=MAX_ID)] = None,
+    case_id: Annotated[int | None, Form(ge=1, le=MAX_ID, description="the case searched for: without a "
+                                        "description, its current statements are fused with the photo")] = None,
+    use_statements: Annotated[bool, Form(description="fuse the case's statements (when case_id is given "
+                                         "and no description)")] = True,
 ) -> FaceSearchOut:
     """Record photos whose face is like the probe's, best first, with each face component's part."""
     data = photo.file.read(get_settings().max_photo_bytes + 1)
     if not data:
         raise InvalidInput("photo: the uploaded file is empty.", {"field": "photo"})
     answer = service.search(session, reader, principal, data=data, method=method or None, limit=limit,
-                            description=description, face=face, case_id=case_id)
+                            description=description, face=face, case_id=case_id,
+                            use_statements=use_statements)
     return FaceSearchOut.model_validate(answer)

@@ -48,4 +48,6 @@ class FaceSearchOut(BaseModel):
     faces: list[FaceBox]
     probe_conditions: list[str]
     gallery_photos: int
+    witnesses: int = Field(description="descriptions fused with the photo (the given one, or the case's "
+                                       "current statements)")
     results: list[FaceResult]

@@ -253,16 +253,21 @@ def _description(raw: str | None) -> dict[str, Any] | None:
 
 
 def search(session: Session, reader: Session, principal: Principal, *, data: bytes, method: str | None,
-           limit: int, description: str | None, face: int | None, case_id: int | None) -> dict[str, Any]:
+           limit: int, description: str | None, face: int | None, case_id: int | None,
+           use_statements: bool = True) -> dict[str, Any]:
     method = method or BEST_METHOD
     if method not in METHOD_NAMES:
         raise InvalidInput(f"method: {method!r} is not a face method; one of {', '.join(METHOD_NAMES)}",
                            {"field": "method", "allowed": list(METHOD_NAMES)})
     answers = _description(description)
+    descriptions = [answers] if answers is not None else []
     if case_id is not None:
         from app.cases import service as cases
 
         cases.get_case(reader, case_id, principal)
+        if not descriptions and use_statements:  # the case's current statements, fused with the photo
+            descriptions = [dict(s.answers) for s in cases.case_statements(reader, case_id, principal,
+                                                                         current_only=True)]
     grey = _grey(data, "photo")
     found = encoders.find_faces(grey)
     boxes = found.boxes()
@@ -276,10 +281,10 @@ def search(session: Session, reader: Session, principal: Principal, *, data: byt
     fusion = None
     if len(faces):
         scores = matching.method_scores(faces, probe, method)
-        if answers is not None:
+        if descriptions:
             from app.faces import fusion as fuse
 
-            scores, fusion = fuse.with_description(reader, faces, scores, answers)
+            scores, fusion = fuse.with_description(reader, faces, scores, descriptions)
         ranked = matching.rank_persons(faces, scores, limit)
     explanations = matching.contributions(faces, probe, np.array([r[3] for r in ranked], dtype=int))
     shown = persons.shown(reader, [r[0] for r in ranked])
@@ -294,8 +299,8 @@ def search(session: Session, reader: Session, principal: Principal, *, data: byt
                         "explanation": explanation})
     record(session, principal.actor, "face.search", object_type="face_search",
            detail={"method": method, "probe_sha256": hashlib.sha256(data).hexdigest(), "face": boxes[k],
-                   "faces": len(boxes), "case_id": case_id, "description": answers,
+                   "faces": len(boxes), "case_id": case_id, "descriptions": descriptions,
                    "returned": [r["person"]["id"] for r in results]})
     return {"method": method, "disclaimer": DISCLAIMER, "face": {"box": boxes[k]},
             "faces": [{"box": b} for b in boxes], "probe_conditions": list(probe.conditions),
-            "gallery_photos": len(faces), "results": results}
+            "gallery_photos": len(faces), "witnesses": len(descriptions), "results": results}

@@ -10,6 +10,7 @@ import { CasesPage } from "./pages/CasesPage";
 import { CasePage } from "./pages/CasePage";
 import { DialoguePage } from "./dialogue/DialoguePage";
 import { SearchPage } from "./pages/SearchPage";
+import { FaceSearchPage } from "./pages/FaceSearchPage";
 import { SketchPage } from "./pages/SketchPage";
 import { RecordsPage } from "./pages/RecordsPage";
 import { ViewsPage } from "./pages/ViewsPage";
@@ -207,6 +208,7 @@ function Routes() {
   if ((params = match("/cases/:id", path))) return <CasePage caseId={Number(params.id)} />;
   if ((params = match("/cases/:id/statement", path))) return <DialoguePage caseId={Number(params.id)} />;
   if ((params = match("/cases/:id/search", path))) return <SearchPage caseId={Number(params.id)} />;
+  if ((params = match("/cases/:id/faces", path))) return <FaceSearchPage caseId={Number(params.id)} />;
   if ((params = match("/sketches/:id", path))) return <SketchPage sketchId={params.id} />;
   if (path === "/records") return <RecordsPage />;
   if (path === "/views") return <ViewsPage />;

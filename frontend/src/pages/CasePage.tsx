@@ -44,6 +44,9 @@ export function CasePage({ caseId }: { caseId: number }) {
                 Search possible matches
               </Link>
             )}
+            <Link className="button" href={`/cases/${caseId}/faces`}>
+              Search by photo
+            </Link>
             <button type="button" onClick={toggleStatus}>
               {c.status === "open" ? "Close case" : "Reopen case"}
             </button>
