@@ -113,6 +113,15 @@ def cmd_evaluate_faces(args: argparse.Namespace) -> None:
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     from app.faces.evaluate import run_face_evaluation
 
+    if args.fusion:
+        from app.faces.fusion_eval import run_fusion_evaluation
+
+        try:
+            report = run_fusion_evaluation(args.dataset, description_method=args.fusion)
+        except FileNotFoundError as error:
+            sys.exit(f"error: {error}")
+        print(json.dumps(report.to_json(), indent=2) if args.json else report.format_table())
+        return
     try:
         report = run_face_evaluation(args.dataset, modern=args.modern, workers=args.workers)
     except FileNotFoundError as error:
@@ -223,6 +232,9 @@ def main(argv: list[str] | None = None) -> None:
                    help="the modern method on partial faces: one held-out probe per person and condition "
                    "(quick), all six held-out images (full, ~6x longer) or none")
     p.add_argument("--workers", type=int, default=2, help="processes for the modern method's embeddings")
+    p.add_argument("--fusion", nargs="?", const="witness_model", choices=["witness_model", "query"],
+                   help="instead: a probe photo fused with a simulated witness's description, against "
+                   "either alone (descriptions ranked by this method, default witness_model)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_evaluate_faces)
 

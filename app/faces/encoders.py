@@ -130,3 +130,14 @@ def sift_windows(work: np.ndarray, location: FaceLocation) -> dict[str, np.ndarr
     aligned = components.align_face(work, location.eyes)
     return {name: components.sift_descriptors(components.component(aligned, name))
             for name in components.COMPONENTS}
+
+
+def probe_features(work: np.ndarray, location: FaceLocation):  # noqa: ANN201 - matching.ProbeFeatures
+    """A probe face's features for every method, with its conditions estimated from the probe alone."""
+    from .matching import ProbeFeatures
+
+    conditions = embedding.conditions_of(work, location)
+    vector = embedding.embed(work, location) if location.landmarks is not None else None
+    roi, _ = half_face.crop_face(work, location)
+    probe = embedding.Probe(vector, conditions, location) if vector is not None else None
+    return ProbeFeatures(probe, roi.reshape(-1), sift_windows(work, location), conditions)

@@ -25,7 +25,6 @@ from app.common.images import decode
 from app.errors import AppError, InvalidInput, NotFound
 from app.faces import BEST_METHOD, METHODS, encoders, matching
 from app.faces import repository
-from app.faces.embedding import Probe, conditions_of, embed
 from app.faces.models import FaceEncoding, PhotoFace
 from app.persons import repository as persons
 from app.persons import versions
@@ -216,16 +215,6 @@ def gallery(session: Session) -> matching.FaceGallery:
 
 # --- search --------------------------------------------------------------------------------------------
 
-def probe_features(work: np.ndarray, location: Any) -> matching.ProbeFeatures:
-    from app.faces import half_face
-
-    conditions = conditions_of(work, location)
-    vector = embed(work, location) if location.landmarks is not None else None
-    roi, _ = half_face.crop_face(work, location)
-    return matching.ProbeFeatures(Probe(vector, conditions, location) if vector is not None else None,
-                                  roi.reshape(-1), encoders.sift_windows(work, location), conditions)
-
-
 def methods() -> list[dict[str, str]]:
     return [dict(m) for m in METHODS]
 
@@ -275,7 +264,7 @@ def search(session: Session, reader: Session, principal: Principal, *, data: byt
         raise NoFace("No face was found on the photo. Use a photo where the face is at least about 40 "
                      "pixels wide, or crop the photo to the face.", {"field": "photo"})
     k = _pick(found, face, None)
-    probe = probe_features(found.work, found.locations[k])
+    probe = encoders.probe_features(found.work, found.locations[k])
     faces = gallery(reader)
     ranked: list[tuple[int, int, float, int]] = []
     fusion = None
