@@ -25,6 +25,7 @@ from .locate import FaceLocation, detect_faces, eyes_from_landmarks, landmarks, 
 
 CROP_SIDE = 256
 WORK_SIDE = 1000
+CROP_MARGIN = 0.5  # the enrolment templates' crop: the face box and half a box side each way
 
 
 def _package_version(name: str) -> str:
@@ -112,7 +113,10 @@ def encode(work: np.ndarray, location: FaceLocation, features: tuple[str, ...] =
     """The stored features of one face (``work`` as ``find_faces`` gave it)."""
     out: dict[str, Encoded] = {}
     if "embedding" in features and embedding.available():
-        templates = embedding.Templates.enrol(work, location)
+        # On the face and a margin only: each degraded template is located again, and HOG over a whole
+        # 640 x 360 frame costs 0.4 s a time on this machine, over the crop a few ms.
+        crop, shifted = face_crop(work, location)
+        templates = embedding.Templates.enrol(crop, shifted)
         names = list(embedding.TEMPLATE_CONDITIONS)
         out["embedding"] = Encoded([[n, 1] for n in names],
                                    np.stack([templates.vectors[n] for n in names]).astype(np.float32))
@@ -124,6 +128,18 @@ def encode(work: np.ndarray, location: FaceLocation, features: tuple[str, ...] =
         out["sift"] = Encoded([[n, len(d)] for n, d in descriptors.items()],
                               np.concatenate(list(descriptors.values())).astype(np.float32))
     return out
+
+
+def face_crop(work: np.ndarray, location: FaceLocation, margin: float = CROP_MARGIN) -> tuple[np.ndarray, FaceLocation]:
+    """The face's box widened by ``margin`` box sides each way (inside the image), and the location in it."""
+    x, y, w, h = location.box
+    height, width = work.shape[:2]
+    x0, y0 = max(0, int(x - margin * w)), max(0, int(y - margin * h))
+    x1, y1 = min(width, int(x + w + margin * w)), min(height, int(y + h + margin * h))
+    offset = np.array([x0, y0], dtype=float)
+    moved = FaceLocation((x - x0, y - y0, w, h), location.eyes - offset,
+                         None if location.landmarks is None else location.landmarks - offset, location.found_by)
+    return work[y0:y1, x0:x1], moved
 
 
 def sift_windows(work: np.ndarray, location: FaceLocation) -> dict[str, np.ndarray]:

@@ -57,6 +57,12 @@ class FaceGallery:
                                                                               np.float32),
                    np.stack(rois).astype(np.uint8) if n else np.zeros((0, 80 * 64), np.uint8), per_window)
 
+    def template_norms(self) -> np.ndarray:
+        """(n, templates) squared norms of the embeddings, computed once per gallery."""
+        if "norms" not in self._fitted:
+            self._fitted["norms"] = (self.embeddings.astype(np.float64) ** 2).sum(axis=2).astype(np.float32)
+        return self._fitted["norms"]
+
     # --- the thesis methods' training on the gallery --------------------------------------------------
 
     def subspace(self, part: str) -> tuple[Eigenfaces, np.ndarray]:
@@ -107,8 +113,14 @@ def embedding_scores(gallery: FaceGallery, probe: ProbeFeatures) -> tuple[np.nda
     """(similarity, fused distance): mean distance to the clean and condition-matched templates."""
     vector = probe.embedding.vector.astype(np.float32)
     used = [0] + [TEMPLATE_CONDITIONS.index(c) for c in probe.conditions if c in TEMPLATE_CONDITIONS]
-    distances = np.linalg.norm(gallery.embeddings[:, used, :] - vector[None, None, :], axis=2)
-    fused = distances.mean(axis=1)
+    # |g - q|^2 = |g|^2 - 2 g.q + |q|^2 from one matrix product per template (bench_faces.py: 4-5 x
+    # faster than subtracting, at half the memory).
+    norms = gallery.template_norms()
+    fused = np.zeros(len(gallery))
+    for t in used:
+        d2 = norms[:, t] - 2.0 * (gallery.embeddings[:, t, :] @ vector) + float(vector @ vector)
+        fused += np.sqrt(np.maximum(d2, 0.0))
+    fused /= len(used)
     return similarity(fused), fused
 
 

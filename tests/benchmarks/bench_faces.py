@@ -13,6 +13,8 @@ three ways, in one run: the baseline ``np.linalg.norm(G - q)`` (what a first imp
 what ``matching.embedding_scores`` does over the cached gallery); squared distances from one float32
 matrix product with precomputed norms; the same over float16 storage in chunks. Each returns the
 top 30; recall@30 of each against the float64 exact answer, and the rank-1 of the real probes.
+Beside them faiss-cpu (a test dependency): its exact IndexFlatL2 and the approximate IndexIVFFlat
+(1024 lists, 8 or 32 probed), recall measured the same way.
 Memory: bytes per million encodings of each storage, and of all 8 templates.
 
 Goals (issue 21): enrolment <= 300 ms per photo; search p95 <= 50 ms in-process at 1,000,000.
@@ -39,6 +41,8 @@ from app.faces.dataset import load_faceset  # noqa: E402
 
 VIDEO = Path(__file__).resolve().parents[3] / "shared" / "datasets" / "video"
 K = 30
+IVF_LISTS = 1024
+IVF_PROBES = (8, 32)
 
 
 def percentile(values: list[float], q: float) -> float:
@@ -138,6 +142,37 @@ def bench_search(real: np.ndarray, real_persons: np.ndarray, probes: np.ndarray,
               "matmul f32 + norms": gallery.nbytes + norms.nbytes,
               "matmul f16 storage, chunks": gallery16.nbytes + norms.nbytes,
               "matched: 2 x matmul f32": 2 * gallery.nbytes + norms.nbytes}
+    try:
+        import faiss
+    except ImportError:
+        faiss = None
+        print("  (faiss-cpu not installed: the approximate index is not measured)")
+    if faiss is not None:
+        faiss.omp_set_num_threads(1)  # one query at a time on one core, like the numpy ways
+        t = time.perf_counter()
+        flat = faiss.IndexFlatL2(128)
+        flat.add(gallery)
+        print(f"  faiss IndexFlatL2 built in {time.perf_counter() - t:.1f} s")
+        t = time.perf_counter()
+        quantiser = faiss.IndexFlatL2(128)
+        ivf = faiss.IndexIVFFlat(quantiser, 128, IVF_LISTS)
+        faiss.omp_set_num_threads(2)
+        ivf.train(gallery[rng.choice(len(gallery), 40 * IVF_LISTS, replace=False)])
+        ivf.add(gallery)
+        faiss.omp_set_num_threads(1)
+        print(f"  faiss IndexIVFFlat ({IVF_LISTS} lists) trained and filled in {time.perf_counter() - t:.1f} s")
+
+        def run_faiss(index, q: np.ndarray) -> np.ndarray:
+            return index.search(q[None, :], K)[1][0]
+
+        ways["faiss IndexFlatL2 (exact)"] = lambda q: run_faiss(flat, q)
+        memory["faiss IndexFlatL2 (exact)"] = gallery.nbytes
+        for nprobe in IVF_PROBES:
+            def probe_ivf(q: np.ndarray, nprobe: int = nprobe) -> np.ndarray:
+                ivf.nprobe = nprobe
+                return run_faiss(ivf, q)
+            ways[f"faiss IVFFlat nprobe {nprobe}"] = probe_ivf
+            memory[f"faiss IVFFlat nprobe {nprobe}"] = gallery.nbytes + len(gallery) * 8
     timings: dict[str, list[float]] = {}
     for name, run in ways.items():
         times, recall, rank1 = [], [], 0
