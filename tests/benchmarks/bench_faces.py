@@ -14,7 +14,7 @@ what ``matching.embedding_scores`` does over the cached gallery); squared distan
 matrix product with precomputed norms; the same over float16 storage in chunks. Each returns the
 top 30; recall@30 of each against the float64 exact answer, and the rank-1 of the real probes.
 Beside them faiss-cpu (a test dependency): its exact IndexFlatL2 and the approximate IndexIVFFlat
-(1024 lists, 8 or 32 probed), recall measured the same way.
+(1024 lists, 8, 32 or 128 probed), recall measured the same way.
 Memory: bytes per million encodings of each storage, and of all 8 templates.
 
 Goals (issue 21): enrolment <= 300 ms per photo; search p95 <= 50 ms in-process at 1,000,000.
@@ -42,7 +42,7 @@ from app.faces.dataset import load_faceset  # noqa: E402
 VIDEO = Path(__file__).resolve().parents[3] / "shared" / "datasets" / "video"
 K = 30
 IVF_LISTS = 1024
-IVF_PROBES = (8, 32)
+IVF_PROBES = (8, 32, 128)
 
 
 def percentile(values: list[float], q: float) -> float:
@@ -188,14 +188,15 @@ def bench_search(real: np.ndarray, real_persons: np.ndarray, probes: np.ndarray,
         per_million = memory[name] / len(gallery) * 1_000_000 / 2**20
         print(f"{name:>28}: p50 {percentile(times, 50):6.1f} ms  p95 {percentile(times, 95):6.1f} ms  "
               f"recall@{K} {np.mean(recall):.3f}  real-probe rank-1 {rank1 / len(order):.3f}  "
-              f"memory {per_million:6.0f} MB per million")
+              f"memory {per_million:6.0f} MiB per million")
     base = percentile(timings["baseline norm(G - q) f32"], 95)
     for name in list(ways)[1:]:
         print(f"  p95 ratio {name} / baseline: {percentile(timings[name], 95) / base:.3f}")
-    print(f"  all {len(embedding.TEMPLATE_CONDITIONS)} templates per photo: f32 "
-          f"{len(embedding.TEMPLATE_CONDITIONS) * 512 / 1.048576:.0f} MB, f16 "
-          f"{len(embedding.TEMPLATE_CONDITIONS) * 256 / 1.048576:.0f} MB per million photos (decimal MB: 1e6 x 128 x 4 B "
-          f"= 512 MB per template set)")
+    templates = len(embedding.TEMPLATE_CONDITIONS)
+    print(f"  all {templates} templates per photo: f32 {templates * 128 * 4 * 1e6 / 2**20:.0f} MiB, f16 "
+          f"{templates * 128 * 2 * 1e6 / 2**20:.0f} MiB per million photos (one template set: 488 MiB f32)")
+    print("  (the 'matched' way times two products over the gallery, as a probe with one condition needs; "
+          "both run on the clean matrix here)")
 
 
 def main() -> None:
@@ -208,7 +209,8 @@ def main() -> None:
     orl = load_faceset()
     photos = [("ORL 92x112", orl.images[i]) for i in range(0, len(orl), max(1, len(orl) // args.enrol_orl))][:args.enrol_orl]
     photos += [("video frame 640x360", f) for f in video_frames(args.enrol_video)]
-    bench_enrolment(photos)
+    if photos:
+        bench_enrolment(photos)
 
     first = np.flatnonzero(orl.numbers == 1)
     probe_rows = np.flatnonzero(np.isin(orl.numbers, (2, 3, 4)))
