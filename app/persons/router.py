@@ -160,6 +160,8 @@ def get_photo_face(person_id: PathId, photo_id: PathId, session: SessionDep, pri
     row = repository.photo(session, person_id, photo_id)
     if row is None:
         raise NotFound(f"no photo {photo_id} on person {person_id}")
+    record(session, principal.actor, "person.photo_face_view", object_type="person", object_id=person_id,
+           detail={"photo_id": photo_id})
     return _enrolled(row, faces.enrolment_of(session, photo_id))
 
 

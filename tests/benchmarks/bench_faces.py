@@ -207,7 +207,8 @@ def main() -> None:
     parser.add_argument("--enrol-video", type=int, default=10)
     args = parser.parse_args()
     orl = load_faceset()
-    photos = [("ORL 92x112", orl.images[i]) for i in range(0, len(orl), max(1, len(orl) // args.enrol_orl))][:args.enrol_orl]
+    step = max(1, len(orl) // max(1, args.enrol_orl))
+    photos = [("ORL 92x112", orl.images[i]) for i in range(0, len(orl), step)][:args.enrol_orl]
     photos += [("video frame 640x360", f) for f in video_frames(args.enrol_video)]
     if photos:
         bench_enrolment(photos)
