@@ -2,8 +2,9 @@
 
 Each ranking's scores are put on one scale, z-scores over the record photos ranked (a person a
 description method filters out takes the lowest description score), and summed with the description's
-weight ``DESCRIPTION_WEIGHT`` (measured on ORL with simulated witnesses: docs/faces.md). The description
-is ranked by ``witness_model`` when its model is ready, else by ``query`` (which never waits).
+weight (``DESCRIPTION_WEIGHTS``, per description method; measured on ORL with simulated witnesses:
+docs/faces.md). The description is ranked by ``witness_model`` when its model is ready, else by
+``query`` (which never waits), whose weaker rankings get the smaller weight.
 """
 
 from __future__ import annotations
@@ -13,6 +14,9 @@ from typing import Any
 import numpy as np
 
 DESCRIPTION_WEIGHT = 0.5
+# query ranks the true person first 42 % of the time on ORL's records, witness_model 95 %: at 0.5 query
+# pulls a right face down (docs/faces.md). 0.25 was picked from the same table (no held-out check).
+DESCRIPTION_WEIGHTS = {"witness_model": DESCRIPTION_WEIGHT, "query": 0.25}
 DESCRIPTION_METHODS = ("witness_model", "query")
 
 
@@ -52,11 +56,12 @@ def with_description(reader: Any, faces: Any, face_scores: np.ndarray,
     subset = gallery.subset(rows[rows >= 0])
     ranking = model.method.rank(subset, [encode_description(d) for d in descriptions], limit=max(len(subset), 1))
     desc = description_scores(subset.ids, ranking, faces.person_ids)
-    fused = fuse(face_scores, desc)
+    weight = DESCRIPTION_WEIGHTS[name]
+    fused = fuse(face_scores, desc, weight)
     # The fused z-sum mapped back into (0, 1) for display: the logistic of the sum.
     shown = 1.0 / (1.0 + np.exp(-fused))
     detail = {int(p): {"face_score": round(float(f), 4), "description_score": round(float(d), 4),
-                       "description_method": name, "description_weight": DESCRIPTION_WEIGHT,
+                       "description_method": name, "description_weight": weight,
                        "witnesses": len(descriptions)}
               for p, f, d in zip(faces.person_ids, face_scores, desc, strict=True)}
     return shown, detail
