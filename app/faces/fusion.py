@@ -40,7 +40,7 @@ def description_scores(gallery_ids: np.ndarray, ranking: Any, person_ids: np.nda
 
 def with_description(reader: Any, faces: Any, face_scores: np.ndarray,
                      descriptions: list[dict[str, Any]]) -> tuple[np.ndarray, dict[int, dict[str, Any]]]:
-    """(fused scores, {person id: what each side gave}) for the photos of ``faces``; several witnesses'
+    """(fused scores, {gallery row: what each side gave}) for the photos of ``faces``; several witnesses'
     descriptions are fused among themselves first, as ``/api/search`` does."""
     from app.errors import ModelTraining
     from app.search.gallery import encode_description
@@ -60,8 +60,7 @@ def with_description(reader: Any, faces: Any, face_scores: np.ndarray,
     fused = fuse(face_scores, desc, weight)
     # The fused z-sum mapped back into (0, 1) for display: the logistic of the sum.
     shown = 1.0 / (1.0 + np.exp(-fused))
-    detail = {int(p): {"face_score": round(float(f), 4), "description_score": round(float(d), 4),
-                       "description_method": name, "description_weight": weight,
-                       "witnesses": len(descriptions)}
-              for p, f, d in zip(faces.person_ids, face_scores, desc, strict=True)}
+    detail = {row: {"face_score": round(float(f), 4), "description_score": round(float(d), 4),
+                    "description_method": name, "description_weight": weight, "witnesses": len(descriptions)}
+              for row, (f, d) in enumerate(zip(face_scores, desc, strict=True))}
     return shown, detail

@@ -278,11 +278,11 @@ def search(session: Session, reader: Session, principal: Principal, *, data: byt
     explanations = matching.contributions(faces, probe, np.array([r[3] for r in ranked], dtype=int))
     shown = persons.shown(reader, [r[0] for r in ranked])
     results = []
-    for (person_id, photo_id, score, _row), explanation in zip(ranked, explanations, strict=True):
+    for (person_id, photo_id, score, row), explanation in zip(ranked, explanations, strict=True):
         if person_id not in shown or shown[person_id][0].deleted_at is not None:
             continue
         explanation = {"components": explanation, "probe_conditions": list(probe.conditions),
-                       **({"fusion": fusion[person_id]} if fusion and person_id in fusion else {})}
+                       **({"fusion": fusion[row]} if fusion else {})}
         results.append({"rank": len(results) + 1, "score": round(score, 6), "person": out_fields(*shown[person_id]),
                         "photo_id": photo_id, "photo_url": f"/api/persons/{person_id}/photos/{photo_id}",
                         "explanation": explanation})
