@@ -68,6 +68,11 @@ class Settings(BaseSettings):
     # search trains what it needs itself and waits (small embedded databases, and tests whose data
     # lives in one uncommitted transaction that a thread's own session cannot see).
     search_training: Literal["background", "in_request"] = "background"
+    # Where a record photo's 7 condition-matched face templates are computed (app/faces/service.py):
+    # "background": after the upload's commit, on a thread (the upload answers after the face, its clean
+    # embedding, ROI and SIFT; searches use the clean template until the rest is stored); "in_request":
+    # in the upload itself (tests, whose data lives in one uncommitted transaction).
+    face_templates: Literal["background", "in_request"] = "background"
     warm_up: bool = True  # each server process loads the gallery and trains the models as it starts
     # Each server process checks for data changes made through the others this often and rebuilds the
     # gallery and models it holds before a search needs them (0 = off: the next search rebuilds).

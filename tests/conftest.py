@@ -52,6 +52,7 @@ os.environ["EYEWITNESS_FOLLOW_CHANGES_SECONDS"] = "0"  # (likewise)
 # A search trains what it needs itself: a training thread's own session would not see the test's
 # uncommitted transaction (tests/api/test_search_training.py runs "background" on a real database).
 os.environ["EYEWITNESS_SEARCH_TRAINING"] = "in_request"
+os.environ["EYEWITNESS_FACE_TEMPLATES"] = "in_request"  # (likewise: face templates in the upload)
 os.environ["EYEWITNESS_AUDIT_ANCHOR_SECONDS"] = "0"  # (likewise; tests/security/test_audit_anchor.py anchors)
 os.environ.setdefault("MUJOCO_GL", "disable")
 

@@ -109,10 +109,17 @@ def find_faces(grey: np.ndarray) -> FoundFaces:
     return FoundFaces(work, scale, [])
 
 
-def encode(work: np.ndarray, location: FaceLocation, features: tuple[str, ...] = FEATURES) -> dict[str, Encoded]:
-    """The stored features of one face (``work`` as ``find_faces`` gave it)."""
+PENDING = "+pending"  # a model version's suffix: the embedding holds its clean template only, so far
+
+
+def encode(work: np.ndarray, location: FaceLocation, features: tuple[str, ...] = FEATURES,
+           templates: bool = True) -> dict[str, Encoded]:
+    """The stored features of one face (``work`` as ``find_faces`` gave it); ``templates=False``: the
+    embedding's clean template only (the condition templates follow, ``service.complete_templates``)."""
     out: dict[str, Encoded] = {}
-    if "embedding" in features and embedding.available():
+    if "embedding" in features and embedding.available() and not templates:
+        out["embedding"] = Encoded([["clean", 1]], embedding.embed(work, location)[None, :].astype(np.float32))
+    elif "embedding" in features and embedding.available():
         # On the face and a margin only: each degraded template is located again, and HOG over a whole
         # 640 x 360 frame costs 0.4 s a time on this machine, over the crop a few ms.
         crop, shifted = face_crop(work, location)

@@ -31,6 +31,13 @@ def replace_enrolment(session: Session, face: PhotoFace, encodings: Sequence[Fac
     session.flush()
 
 
+def replace_embedding(session: Session, photo_id: int, encoding: FaceEncoding) -> None:
+    session.execute(delete(FaceEncoding).where(FaceEncoding.photo_id == photo_id,
+                                               FaceEncoding.feature == encoding.feature))
+    session.add(encoding)
+    session.flush()
+
+
 def active_photo_ids(session: Session) -> list[int]:
     """Every photo of an active record, in id order (re-encoding walks them)."""
     return list(session.scalars(

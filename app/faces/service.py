@@ -22,9 +22,11 @@ from sqlalchemy.orm import Session
 from app.audit.service import Actor, record
 from app.auth.principal import Principal
 from app.common.images import decode
+from app.config import get_settings
 from app.errors import AppError, InvalidInput, NotFound
 from app.faces import BEST_METHOD, METHODS, encoders, matching
 from app.faces import repository
+from app.faces.embedding import TEMPLATE_CONDITIONS
 from app.faces.models import FaceEncoding, PhotoFace
 from app.persons import repository as persons
 from app.persons import versions
@@ -53,11 +55,13 @@ def _grey(data: bytes, name: str) -> np.ndarray:
 
 # --- enrolment ---------------------------------------------------------------------------------------
 
-def _encodings(photo: PersonPhoto, found: encoders.FoundFaces, k: int) -> list[FaceEncoding]:
+def _encodings(photo: PersonPhoto, found: encoders.FoundFaces, k: int, templates: bool = True) -> list[FaceEncoding]:
     versions_ = encoders.model_versions()
     out = []
-    for feature, encoded in encoders.encode(found.work, found.locations[k]).items():
+    for feature, encoded in encoders.encode(found.work, found.locations[k], templates=templates).items():
         name, model_version = versions_[feature]
+        if feature == "embedding" and not templates:
+            model_version += encoders.PENDING
         matrix = np.ascontiguousarray(encoded.matrix)
         out.append(FaceEncoding(photo_id=photo.id, person_id=photo.person_id, feature=feature, model_name=name,
                                 model_version=model_version, parts=encoded.parts, dim=int(matrix.shape[1]),
@@ -86,7 +90,8 @@ def _pick(found: encoders.FoundFaces, face: int | None, box: list[int] | None) -
 
 
 def enrol_photo(session: Session, photo: PersonPhoto, actor: Actor, *, face: int | None = None,
-                box: list[int] | None = None, grey: np.ndarray | None = None) -> dict[str, Any]:
+                box: list[int] | None = None, grey: np.ndarray | None = None,
+                templates: bool = True) -> dict[str, Any]:
     """Find, align and encode the face of a stored photo; {"face", "faces", "warning"} as the API gives.
 
     Several faces: the largest is enrolled unless ``face`` (an index) or ``box`` chooses another.
@@ -110,12 +115,16 @@ def enrol_photo(session: Session, photo: PersonPhoto, actor: Actor, *, face: int
                    "record's person." if len(boxes) > 1 and face is None and box is None else None)
         row = PhotoFace(photo_id=photo.id, person_id=photo.person_id, faces=boxes, chosen=k, eyes=eyes,
                         found_by=location.found_by, warning=warning, enrolled_by=actor.username)
-        repository.replace_enrolment(session, row, _encodings(photo, found, k))
+        repository.replace_enrolment(session, row, _encodings(photo, found, k, templates))
         outcome = {"face": {"box": boxes[k]}, "faces": [{"box": b} for b in boxes], "warning": warning}
     versions.bump(session, FACES)
     record(session, actor, "face.enrol", object_type="person", object_id=photo.person_id,
            detail={"photo_id": photo.id, "faces": len(boxes), "chosen": row.chosen})
     return outcome
+
+
+def templates_in_request() -> bool:
+    return get_settings().face_templates == "in_request"
 
 
 def choose_face(session: Session, person_id: int, photo_id: int, actor: Actor, *, face: int | None,
@@ -124,7 +133,30 @@ def choose_face(session: Session, person_id: int, photo_id: int, actor: Actor, *
     photo = persons.photo(session, person_id, photo_id)
     if photo is None:
         raise NotFound(f"no photo {photo_id} on person {person_id}")
-    return enrol_photo(session, photo, actor, face=face, box=box)
+    return enrol_photo(session, photo, actor, face=face, box=box, templates=templates_in_request())
+
+
+def complete_templates(photo_id: int) -> None:
+    """After an upload's commit: the photo's 7 condition templates computed and stored (on its own
+    session). A photo whose templates never arrive (the process stopped) is completed by faces-reencode."""
+    from app.db import get_sessionmaker
+
+    try:
+        with get_sessionmaker()() as session:
+            row = repository.photo_face(session, photo_id)
+            photo = repository.photo(session, photo_id)
+            if row is None or row.chosen is None or photo is None:
+                return
+            found = encoders.find_faces(_grey(photo.data, "photo"))
+            boxes = found.boxes()
+            if row.chosen >= len(boxes) or boxes[row.chosen] != row.faces[row.chosen]:
+                return  # enrolled again since, differently: that enrolment has its own completion
+            encodings = [e for e in _encodings(photo, found, row.chosen) if e.feature == "embedding"]
+            repository.replace_embedding(session, photo_id, encodings[0])
+            versions.bump(session, FACES)
+            session.commit()
+    except Exception:  # noqa: BLE001 - a background step: logged, and faces-reencode completes it later
+        log.exception("face templates of photo %s not computed", photo_id)
 
 
 def enrolment_of(session: Session, photo_id: int) -> dict[str, Any]:
@@ -179,9 +211,13 @@ def load_gallery(session: Session) -> matching.FaceGallery:
     current = {f: v for f, (_, v) in encoders.model_versions().items()}
     by_photo: dict[int, dict[str, Any]] = {}
     for row in repository.gallery_rows(session):
-        if row.model_version != current.get(row.feature):
+        version = row.model_version.removesuffix(encoders.PENDING)
+        if version != current.get(row.feature):
             continue  # of another model: left out until re-encoded
         matrix = np.frombuffer(row.data, dtype=row.dtype).reshape(-1, row.dim)
+        if row.feature == "embedding" and len(matrix) < len(TEMPLATE_CONDITIONS):
+            # Templates still pending: every condition compares with the clean one meanwhile.
+            matrix = np.repeat(matrix[:1], len(TEMPLATE_CONDITIONS), axis=0)
         entry = by_photo.setdefault(row.photo_id, {"person": row.person_id})
         entry[row.feature] = (row.parts, matrix)
     photo_ids, person_ids, embeddings, rois, sift = [], [], [], [], []

@@ -2,7 +2,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, Depends, File, Query, Response, UploadFile
+from fastapi import APIRouter, BackgroundTasks, Depends, File, Query, Response, UploadFile
 from fastapi.responses import StreamingResponse
 
 from app.audit.service import record
@@ -141,7 +141,7 @@ def _enrolled(row, outcome: dict) -> PhotoEnrolledOut:  # noqa: ANN001
 
 @router.post("/{person_id}/photos", response_model=PhotoEnrolledOut, status_code=201,
              operation_id="add_person_photo", responses=responses(404, 413, 415))
-def add_photo(person_id: PathId, session: SessionDep, principal: Analyst,
+def add_photo(person_id: PathId, session: SessionDep, principal: Analyst, background: BackgroundTasks,
               photo: Annotated[UploadFile, File(description="JPEG, PNG or WebP")]) -> PhotoEnrolledOut:
     """Stores the photo and enrols its face for face search (the largest, when there are several;
     ``face: null`` with a warning when there is none: the photo is stored all the same)."""
@@ -150,7 +150,11 @@ def add_photo(person_id: PathId, session: SessionDep, principal: Analyst,
     if not data:
         raise InvalidInput("photo: the uploaded file is empty.", {"field": "photo"})
     row = service.add_photo(session, person_id, data, principal.actor)
-    return _enrolled(row, faces.enrol_photo(session, row, principal.actor))
+    in_request = faces.templates_in_request()
+    outcome = faces.enrol_photo(session, row, principal.actor, templates=in_request)
+    if outcome["face"] is not None and not in_request:
+        background.add_task(faces.complete_templates, row.id)  # after the commit: its session sees the row
+    return _enrolled(row, outcome)
 
 
 @router.get("/{person_id}/photos/{photo_id}/face", response_model=PhotoEnrolledOut,
@@ -168,11 +172,13 @@ def get_photo_face(person_id: PathId, photo_id: PathId, session: SessionDep, pri
 @router.put("/{person_id}/photos/{photo_id}/face", response_model=PhotoEnrolledOut,
             operation_id="choose_person_photo_face", responses=responses(404))
 def choose_photo_face(person_id: PathId, photo_id: PathId, session: SessionDep, principal: Analyst,
-                      body: FaceChoice) -> PhotoEnrolledOut:
+                      body: FaceChoice, background: BackgroundTasks) -> PhotoEnrolledOut:
     """Enrols another face found on the photo (by its index in ``faces`` or a box around it)."""
     if (body.face is None) == (body.box is None):
         raise InvalidInput("send face (an index into faces) or box, one of them", {"field": "face"})
     outcome = faces.choose_face(session, person_id, photo_id, principal.actor, face=body.face, box=body.box)
+    if not faces.templates_in_request():
+        background.add_task(faces.complete_templates, photo_id)
     return _enrolled(repository.photo(session, person_id, photo_id), outcome)
 
 

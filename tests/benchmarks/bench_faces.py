@@ -1,9 +1,10 @@
 """Faces at scale: enrolment time per photo, search over 1,000,000 encodings, memory per million.
 
-Enrolment: ``encoders.find_faces`` + ``encoders.encode`` (what POST /api/persons/{id}/photos does besides
-storing: the face found, the 8 dlib templates, the 5.2 ROI, the 5.3 SIFT windows) on real photos (ORL
-images and 640 x 360 video frames of shared/datasets/video), against the named baseline "plain dlib":
-find the face and compute the one clean embedding.
+Enrolment: ``encoders.find_faces`` + ``encoders.encode`` on real photos (ORL images and 640 x 360 video
+frames of shared/datasets/video): "full" (the face found, the 8 dlib templates, the 5.2 ROI, the 5.3
+SIFT windows) and "upload request" (what POST /api/persons/{id}/photos computes before answering: the
+face, the clean template, ROI and SIFT; the 7 condition templates follow after the commit), against the
+named baseline "plain dlib": find the face and compute the one clean embedding.
 
 Search: the embedding search over G encodings (default 1,000,000) of 128 floats. Real embeddings are
 only 400 (ORL): the gallery is those of ORL images 1 (40 persons) plus G - 40 vectors drawn from a
@@ -69,7 +70,7 @@ def video_frames(count: int) -> list[np.ndarray]:
 def bench_enrolment(photos: list[tuple[str, np.ndarray]]) -> None:
     print("== enrolment per photo (ms): full (8 templates + ROI + SIFT) vs baseline plain dlib (face + 1 embedding)")
     for kind in sorted({k for k, _ in photos}):
-        full, plain, parts = [], [], {"find": [], "embedding": [], "roi+sift": []}
+        full, plain, request, parts = [], [], [], {"find": [], "embedding": [], "roi+sift": []}
         for k, image in photos:
             if k != kind:
                 continue
@@ -86,12 +87,18 @@ def bench_enrolment(photos: list[tuple[str, np.ndarray]]) -> None:
             encoders.encode(found.work, found.locations[0], ("roi", "sift"))
             t4 = time.perf_counter()
             full.append((t1 - t0 + t4 - t2) * 1000)
+            t5 = time.perf_counter()
+            encoders.encode(found.work, found.locations[0], templates=False)
+            request.append((t1 - t0 + time.perf_counter() - t5) * 1000)
             parts["find"].append((t1 - t0) * 1000)
             parts["embedding"].append((t3 - t2) * 1000)
             parts["roi+sift"].append((t4 - t3) * 1000)
         print(f"{kind:>22}: n={len(full)}  full p50 {percentile(full, 50):7.1f}  p95 {percentile(full, 95):7.1f}   "
               f"baseline p50 {percentile(plain, 50):6.1f}  p95 {percentile(plain, 95):6.1f}   "
               f"ratio {percentile(full, 50) / percentile(plain, 50):4.1f}x   "
+              f"upload request (clean template, ROI, SIFT; the 7 others after the commit) p50 "
+              f"{percentile(request, 50):6.1f}  p95 {percentile(request, 95):6.1f}  "
+              f"ratio {percentile(request, 50) / percentile(plain, 50):4.2f}x   "
               f"(find {percentile(parts['find'], 50):.1f}, 8 embeddings {percentile(parts['embedding'], 50):.1f}, "
               f"roi+sift {percentile(parts['roi+sift'], 50):.1f})")
 
