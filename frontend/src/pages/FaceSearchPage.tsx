@@ -245,7 +245,7 @@ export function FaceSearchPage({ caseId }: { caseId: number }) {
             ))}
           </select>
         </label>
-        <label>
+        <label className="check">
           <input type="checkbox" checked={fuse} onChange={(e) => setFuse(e.target.checked)} /> Fuse with this case's
           witness statements
         </label>
