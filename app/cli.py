@@ -1,5 +1,5 @@
 """python -m app migrate | serve | worker | create-user | seed | evaluate | evaluate-faces | evaluate-liveness |
-audit-verify"""
+faces-reencode | audit-verify"""
 
 from __future__ import annotations
 
@@ -113,11 +113,29 @@ def cmd_evaluate_faces(args: argparse.Namespace) -> None:
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     from app.faces.evaluate import run_face_evaluation
 
+    if args.fusion:
+        from app.faces.fusion_eval import run_fusion_evaluation
+
+        try:
+            report = run_fusion_evaluation(args.dataset, description_method=args.fusion)
+        except FileNotFoundError as error:
+            sys.exit(f"error: {error}")
+        print(json.dumps(report.to_json(), indent=2) if args.json else report.format_table())
+        return
     try:
         report = run_face_evaluation(args.dataset, modern=args.modern, workers=args.workers)
     except FileNotFoundError as error:
         sys.exit(f"error: {error}")
     print(json.dumps(report.to_json(), indent=2) if args.json else report.format_table())
+
+
+def cmd_faces_reencode(args: argparse.Namespace) -> None:
+    from app.audit.service import Actor
+    from app.db import get_sessionmaker
+    from app.faces.service import reencode
+
+    counts = reencode(get_sessionmaker(), Actor(None, "faces-reencode"), everything=args.all)
+    print(", ".join(f"{k}: {v}" for k, v in counts.items()))
 
 
 def cmd_evaluate_liveness(args: argparse.Namespace) -> None:
@@ -214,8 +232,16 @@ def main(argv: list[str] | None = None) -> None:
                    help="the modern method on partial faces: one held-out probe per person and condition "
                    "(quick), all six held-out images (full, ~6x longer) or none")
     p.add_argument("--workers", type=int, default=2, help="processes for the modern method's embeddings")
+    p.add_argument("--fusion", nargs="?", const="witness_model", choices=["witness_model", "query"],
+                   help="instead: a probe photo fused with a simulated witness's description, against "
+                   "either alone (descriptions ranked by this method, default witness_model)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_evaluate_faces)
+
+    p = sub.add_parser("faces-reencode", help="re-encode record photos whose face encodings are missing or of "
+                       "another model version (after a model change)")
+    p.add_argument("--all", action="store_true", help="every photo, up to date or not")
+    p.set_defaults(func=cmd_faces_reencode)
 
     p = sub.add_parser("evaluate-liveness", help="APCER per attack species and BPCER of each liveness method "
                        "(ISO/IEC 30107-3) on the real videos in ../shared/datasets; stereo on synthetic pairs")
