@@ -8,10 +8,29 @@ export type Vocabulary = VocabularyOut;
 export type Attribute = AttributeOut;
 export type Code = ValueOut["code"];
 
+/** A range of years or centimetres as the witness said it (contract: `{"from", "to"}`, inclusive). */
+export interface Range {
+  from: number;
+  to: number;
+}
+
+/** An answer as said: a code, an exact age or height, or a range. */
+export type Said = Code | Range;
+
+export function isRange(value: unknown): value is Range {
+  return typeof value === "object" && value !== null && "from" in value && "to" in value;
+}
+
+/** One key per answer, for comparing answers and for select options ("3", "33", "31-35"). */
+export function saidKey(value: unknown): string {
+  if (value === null || value === undefined) return "";
+  return isRange(value) ? `${value.from}-${value.to}` : String(value);
+}
+
 /** One numbered answer the witness can give: the number said, the value stored, what it shows. */
 export interface Choice {
   number: number;
-  value: Code;
+  value: Said;
   label: string;
   picture?: string;
 }
@@ -63,10 +82,21 @@ export function dialogueAttributes(vocabulary: Vocabulary): Attribute[] {
   return [...known, ...rest].map((k) => attributeOf(vocabulary, k));
 }
 
-function bandsOf(vocabulary: Vocabulary, attribute: Attribute): { code: number; low: number; high: number; label: string }[] {
+/** A band of Table 3.3.2 as the API serves it: `range` is what to send when it is picked, `said` its words. */
+export interface Band {
+  code: number;
+  low: number;
+  high: number;
+  label: string;
+  range?: Range;
+  said?: string;
+}
+
+export function bandsOf(vocabulary: Vocabulary, attribute: Attribute): Band[] {
   if (attribute.kind !== "interval") return [];
-  if (attribute.unit === "years") return vocabulary.age_bands;
-  return vocabulary.height_bands.map((b) => ({ code: b.code, low: b.low_cm, high: b.high_cm, label: b.label }));
+  const extra = (b: object) => b as { range?: Range; said?: string };
+  if (attribute.unit === "years") return vocabulary.age_bands.map((b) => ({ ...b, range: extra(b).range, said: extra(b).said }));
+  return vocabulary.height_bands.map((b) => ({ code: b.code, low: b.low_cm, high: b.high_cm, label: b.label, range: extra(b).range, said: extra(b).said }));
 }
 
 /**
@@ -77,12 +107,12 @@ function bandsOf(vocabulary: Vocabulary, attribute: Attribute): { code: number; 
 export function choicesFor(vocabulary: Vocabulary, pictures: Pictures, attribute: Attribute): Choice[] {
   const bands = bandsOf(vocabulary, attribute);
   if (bands.length) {
-    return bands.map((b) => ({
-      number: b.code,
-      // The band's middle stands for it (the search then allows its +-5 window around it).
-      value: Math.round((b.low + b.high) / 2),
-      label: attribute.unit === "cm" ? `${b.label} (${Math.round(b.low)}-${Math.round(b.high)} cm)` : withUnit(b.label, attribute.unit),
-    }));
+    return bands.map((b) => {
+      // A band is stored as the range it is, never as one value inside it.
+      const range = bandRange(attribute, b);
+      const label = attribute.unit === "cm" ? `${b.label} (${Math.round(range.from)}-${Math.round(range.to)} cm)` : withUnit(b.label, attribute.unit);
+      return { number: b.code, value: range, label };
+    });
   }
   const numeric = attribute.values.every((v) => typeof v.code === "number");
   return attribute.values.map((v, i) => ({
@@ -93,17 +123,29 @@ export function choicesFor(vocabulary: Vocabulary, pictures: Pictures, attribute
   }));
 }
 
-/** "15-20" -> "15-20 years"; "10-14 (below Table 3.3.2)" -> "10-14 years (below Table 3.3.2)". */
+/** A band as a range: whole years; centimetres to the millimetre (Table 3.3.2's feet, converted). */
+export function bandRange(attribute: Attribute, band: { low: number; high: number; range?: Range }): Range {
+  if (band.range) return { from: band.range.from, to: band.range.to };
+  const round = (v: number) => (attribute.unit === "years" ? Math.round(v) : Math.round(v * 10) / 10);
+  return { from: round(band.low), to: round(band.high) };
+}
+
+/**
+ * "15-20" -> "15-20 years". The thesis's notes on a band ("(below Table 3.3.2)") are for readers of the
+ * thesis, not for a witness: they are left out.
+ */
 function withUnit(label: string, unit: string | null): string {
-  if (!unit) return label;
-  const m = label.match(/^([\d.\s\-–]+)(.*)$/);
-  return m ? `${m[1].trim()} ${unit}${m[2] ? ` ${m[2].trim()}` : ""}` : `${label} ${unit}`;
+  const plain = label.replace(/\s*\((?:below|above)?\s*Table [\d.]+\)\s*/i, "").trim();
+  if (!unit) return plain;
+  const m = plain.match(/^([\d.\s\-–]+)(.*)$/);
+  return m ? `${m[1].trim()} ${unit}${m[2] ? ` ${m[2].trim()}` : ""}` : `${plain} ${unit}`;
 }
 
 /** The choice a stored value belongs to (a band for an exact age or height). */
-export function choiceOf(vocabulary: Vocabulary, attribute: Attribute, choices: Choice[], value: Code | null | undefined): Choice | undefined {
+export function choiceOf(vocabulary: Vocabulary, attribute: Attribute, choices: Choice[], value: Said | null | undefined): Choice | undefined {
   if (value === null || value === undefined) return undefined;
   const bands = bandsOf(vocabulary, attribute);
+  if (isRange(value)) return choices.find((c) => saidKey(c.value) === saidKey(value));
   if (bands.length) {
     const v = Number(value);
     const band = bands.find((b, i) => v >= b.low && (v < b.high || (i === bands.length - 1 && v <= b.high)))
@@ -119,6 +161,7 @@ export function valueLabel(vocabulary: Vocabulary, key: string, value: unknown):
   const attribute = vocabulary.attributes.find((a) => a.key === key);
   if (!attribute) return String(value);
   if (attribute.kind === "interval") {
+    if (isRange(value)) return rangeLabel(vocabulary, attribute, value);
     const n = Number(value);
     const shown = Number.isFinite(n) ? String(Math.round(n * 10) / 10) : String(value);
     return `${shown} ${attribute.unit ?? ""}`.trim();
@@ -126,6 +169,14 @@ export function valueLabel(vocabulary: Vocabulary, key: string, value: unknown):
   const found = attribute.values.find((v) => String(v.code) === String(value));
   if (!found) return String(value);
   return typeof found.code === "number" ? `${found.label} (${found.code})` : found.label;
+}
+
+/** A range as said: "31-35 years"; a height range also in the thesis's feet when it is one of its bands. */
+export function rangeLabel(vocabulary: Vocabulary, attribute: Attribute, range: Range): string {
+  const unit = attribute.unit ?? "";
+  const band = bandsOf(vocabulary, attribute).find((b) => saidKey(bandRange(attribute, b)) === saidKey(range));
+  const plain = `${range.from}-${range.to} ${unit}`.trim();
+  return band && attribute.unit === "cm" ? `${plain} (${band.label})` : plain;
 }
 
 export function labelOf(vocabulary: Vocabulary, key: string): string {

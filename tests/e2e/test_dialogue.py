@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import re
 
 import pytest
@@ -12,6 +11,7 @@ from tests.e2e.support import (
     PASSWORD,
     Server,
     api_case,
+    draft_when,
     robot_says,
     screenshot,
     sign_in,
@@ -29,15 +29,19 @@ def vocabulary(server: Server) -> dict:
     return body  # type: ignore[return-value]
 
 
-def js_round(x: float) -> int:
-    return math.floor(x + 0.5)  # Math.round, as the console rounds a band's middle
-
-
-def band_middle(vocabulary: dict, key: str, code: int) -> int:
+def band_range(vocabulary: dict, key: str, code: int) -> dict:
+    """What a picked range is stored as: the range itself (the API's `range` of the band), never a value in it."""
     bands = vocabulary["age_bands"] if key == "age" else vocabulary["height_bands"]
-    band = next(b for b in bands if b["code"] == code)
-    low, high = (band["low"], band["high"]) if key == "age" else (band["low_cm"], band["high_cm"])
-    return js_round((low + high) / 2)
+    return next(b for b in bands if b["code"] == code)["range"]
+
+
+def interval(vocabulary: dict, key: str) -> bool:
+    return next(a for a in vocabulary["attributes"] if a["key"] == key)["kind"] == "interval"
+
+
+def say_for(vocabulary: dict, key: str, number: int) -> str:
+    """What the officer types for numbered choice `number`: a range is typed as "range N", never a bare N."""
+    return f"range {number}" if interval(vocabulary, key) else str(number)
 
 
 def number_range(vocabulary: dict, key: str) -> tuple[int, int]:
@@ -53,7 +57,7 @@ def number_range(vocabulary: dict, key: str) -> tuple[int, int]:
 
 def choose(page: Page, number: int) -> None:
     """Clicks the numbered picture (or range) card `number`, as a witness pointing at it."""
-    radio = page.get_by_role("radio", name=re.compile(rf"^{number}: "))
+    radio = page.get_by_role("radio", name=re.compile(rf"^(Range )?{number}: "))
     page.locator("label.choice", has=radio).click()
     expect(radio).to_be_checked()
 
@@ -125,7 +129,7 @@ def test_statement_by_mouse(page: Page, server: Server, vocabulary: dict) -> Non
     review = page.locator("table.review")
     expect(review.locator("tr[data-attribute=eye_shape]")).to_contain_text("don't know")
     expect(review.locator("tr[data-attribute=face_tone]")).to_contain_text("not sure")
-    expect(review.locator("tr[data-attribute=age]")).to_contain_text("4: 31-35 years")
+    expect(review.locator("tr[data-attribute=age]")).to_contain_text("31-35 years (range 4)")
     expect(review.locator("tr[data-attribute=face_type] img")).to_be_visible()
     expect(page.get_by_role("img", name="Composite face built from the answers above")).to_be_visible()
     screenshot(page, "dialogue-review-desktop")
@@ -136,6 +140,7 @@ def test_statement_by_mouse(page: Page, server: Server, vocabulary: dict) -> Non
     page.get_by_role("button", name="Back to the review").click()
     expect(review.locator("tr[data-attribute=lip]")).to_contain_text("4: Wide")
 
+    page.get_by_label("I have read these answers back to the witness").check()
     page.get_by_role("button", name="Submit the statement").click()
     expect(page.get_by_role("heading", name="Statement submitted")).to_be_visible()
 
@@ -147,8 +152,9 @@ def test_statement_by_mouse(page: Page, server: Server, vocabulary: dict) -> Non
     assert s["free_recall"] == "A woman in her thirties with a long face."
     d = s["description"]
     assert d["gender"] == "F"
-    assert d["age"] == band_middle(vocabulary, "age", 4)
-    assert d["height_cm"] == pytest.approx(band_middle(vocabulary, "height_cm", 3))
+    # A picked range is on file as that range, as the witness said it.
+    assert d["age"] == band_range(vocabulary, "age", 4) == {"from": 31, "to": 35}
+    assert d["height_cm"] == band_range(vocabulary, "height_cm", 3)
     assert (d["face_type"], d["face_tone"], d["eyebrow"], d["lip"], d["nose"], d["special_mark"]) == (1, 3, 3, 4, 5, 1)
     assert d.get("eye_shape") is None
     assert s["confidences"]["face_tone"] == "unsure"
@@ -187,7 +193,7 @@ def test_statement_by_keyboard_only(page: Page, server: Server, vocabulary: dict
     for key in order:
         attribute = next(a for a in vocabulary["attributes"] if a["key"] == key)
         expect(page.locator("h2.question")).to_contain_text(attribute["label"])
-        number_field = page.get_by_label("Number said by the witness")
+        number_field = page.get_by_label(re.compile("said by the witness$"))
         expect(number_field).to_be_focused()
         if key == order[0]:
             # The focus is visible (a 3 px outline), not just present.
@@ -207,10 +213,15 @@ def test_statement_by_keyboard_only(page: Page, server: Server, vocabulary: dict
             page.keyboard.press("Enter")
         else:
             low, _ = number_range(vocabulary, key)
-            page.keyboard.type(str(low + 1))
+            page.keyboard.type(say_for(vocabulary, key, low + 1))
             page.keyboard.press("Enter")
 
     expect(page.locator("h2.question")).to_have_text("Review the statement")
+    # The focus is on the review's heading, not on Submit; submitting takes the read-back box, by keyboard too.
+    expect(page.locator("h2.question")).to_be_focused()
+    tab_to(page, "I have read these answers back")
+    page.keyboard.press("Space")
+    page.keyboard.press("Tab")
     expect(page.get_by_role("button", name="Submit the statement")).to_be_focused()
     page.keyboard.press("Enter")
     expect(page.get_by_role("heading", name="Statement submitted")).to_be_visible()
@@ -222,7 +233,7 @@ def test_statement_by_keyboard_only(page: Page, server: Server, vocabulary: dict
     assert d.get("eye_shape") is None and c["eye_shape"] == "unknown"
     genders = next(a for a in vocabulary["attributes"] if a["key"] == "gender")["values"]
     assert d["gender"] == genders[1]["code"]  # number 2 = the second value (Table 3.3.10's [1-2])
-    assert d["age"] == band_middle(vocabulary, "age", number_range(vocabulary, "age")[0] + 1)
+    assert d["age"] == band_range(vocabulary, "age", number_range(vocabulary, "age")[0] + 1)
     assert d["face_type"] == 2 and d["special_mark"] == 2
     assert all(c[k] == "sure" for k in order if k not in ("face_tone", "eye_shape"))
 
@@ -235,7 +246,7 @@ def test_out_of_range_number_is_asked_again(page: Page, server: Server, vocabula
     order = vocabulary["dialogue_order"]
     for key in order[: order.index("face_type")]:
         low, _ = number_range(vocabulary, key)
-        page.keyboard.type(str(low + 1))
+        page.keyboard.type(say_for(vocabulary, key, low + 1))
         page.keyboard.press("Enter")
     face = next(a for a in vocabulary["attributes"] if a["key"] == "face_type")
     low, high = number_range(vocabulary, "face_type")
@@ -273,7 +284,7 @@ def test_reload_resumes_the_dialogue_from_the_server_draft(page: Page, server: S
     order = vocabulary["dialogue_order"]
     for key in order[:3]:
         low, _ = number_range(vocabulary, key)
-        page.keyboard.type(str(low + 1))
+        page.keyboard.type(say_for(vocabulary, key, low + 1))
         page.keyboard.press("Enter")
     current = next(a for a in vocabulary["attributes"] if a["key"] == order[3])
     expect(page.locator("h2.question")).to_contain_text(current["label"])
@@ -285,11 +296,146 @@ def test_reload_resumes_the_dialogue_from_the_server_draft(page: Page, server: S
     page.get_by_role("button", name="Back").click()
     previous = order[2]
     low, _ = number_range(vocabulary, previous)
-    expect(page.get_by_role("radio", name=re.compile(rf"^{low + 1}: "))).to_be_checked()
+    expect(page.get_by_role("radio", name=re.compile(rf"^(Range )?{low + 1}: "))).to_be_checked()
+    # The notice is said once, on the step the dialogue resumed at; moving on dismisses it.
+    expect(page.get_by_text("Resumed the statement in progress")).to_have_count(0)
     assert web_storage(page) == {"local": {}, "session": {}}
 
     # Starting over throws the draft away on the server too.
+    page.reload()
+    expect(page.get_by_text("Resumed the statement in progress")).to_be_visible()
     page.get_by_role("button", name="Discard it and start over").click()
     expect(page.get_by_label("Witness label")).to_be_visible()
     status, draft = server.api("GET", f"/api/cases/{case_id}/draft", token=server.token("officer"))
     assert status == 200 and draft is None
+
+
+def to_age(page: Page, case_id: int) -> None:
+    start_dialogue(page, case_id)
+    through_opening_steps(page)
+    page.keyboard.type("1")  # gender
+    page.keyboard.press("Enter")
+    question_is_age = page.locator("h2.question")
+    expect(question_is_age).to_contain_text("Age")
+
+
+def draft_answer(server: Server, case_id: int, key: str) -> dict | None:
+    status, draft = server.api("GET", f"/api/cases/{case_id}/draft", token=server.token("officer"))
+    assert status == 200
+    return ((draft or {}).get("data") or {}).get("answers", {}).get(key)  # type: ignore[union-attr]
+
+
+def test_an_age_typed_is_an_age_and_a_range_is_picked_as_a_range(page: Page, server: Server, vocabulary: dict) -> None:
+    """Issue 19 item 2: "17" once recorded range 17 (96-100 years) without a word; now it is asked back."""
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    to_age(page, case_id)
+    field = page.get_by_label("Age said by the witness")
+    expect(field).to_be_focused()
+    expect(robot_says(page)).to_contain_text("the age in years")
+    expect(robot_says(page)).to_contain_text("“range” and the number of the range")
+
+    # A number that is both an age and a range number: asked back, nothing recorded, Enter chooses nothing.
+    page.keyboard.type("17")
+    page.keyboard.press("Enter")
+    expect(robot_says(page)).to_have_text("I heard 17. Is that an age of 17 years, or range 17 (96-100 years)?")
+    asking = page.get_by_role("group", name=re.compile("Which did the witness mean"))
+    expect(asking.get_by_role("button")).to_have_text(["An age of 17 years", "Range 17: 96-100 years"])
+    page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_contain_text("Age")
+    assert draft_answer(server, case_id, "age") is None
+    screenshot(page, "dialogue-age-asked-back-desktop")
+    asking.get_by_role("button", name="An age of 17 years").click()
+    expect(page.locator("h2.question")).to_contain_text("Height")
+    assert draft_when(server, case_id, lambda d: "age" in d["answers"])["answers"]["age"]["value"] == 17
+
+    # A small number is no height: offered back as the range it may be; "range 3" is a range at once.
+    page.keyboard.type("5")
+    page.keyboard.press("Enter")
+    expect(robot_says(page)).to_contain_text("I heard 5, which is not a height in centimetres from 120 to 230. Did you mean range 5")
+    expect(page.locator("h2.question")).to_contain_text("Height")
+    page.keyboard.type("range 3")
+    page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_contain_text("Face type")
+
+    # Back to the age: an exact age above the range numbers and the witness's own range are taken as said.
+    page.get_by_role("button", name="Back").click()
+    page.get_by_role("button", name="Back").click()
+    expect(page.locator("h2.question")).to_contain_text("Age")
+    expect(page.locator(".recorded")).to_have_text("Recorded: 17 years (exact)")
+    page.keyboard.type("30-40")
+    page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_contain_text("Height")
+    page.get_by_role("button", name="Back").click()
+    expect(page.locator(".recorded")).to_have_text("Recorded: 30-40 years (a range)")
+    page.keyboard.type("range 4")
+    page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_contain_text("Height")
+    page.keyboard.type("178")
+    page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_contain_text("Face type")
+    data = draft_when(server, case_id, lambda d: d["answers"].get("height_cm", {}).get("value") == 178)
+    assert data["answers"]["age"]["value"] == {"from": 31, "to": 35}
+
+    # The statement round-trips through the API exactly as said.
+    for _ in vocabulary["dialogue_order"][3:]:
+        page.locator(".confidence label", has_text="Don't know").click()
+        next_step(page)
+    expect(page.locator("h2.question")).to_have_text("Review the statement")
+    review = page.locator("table.review")
+    expect(review.locator("tr[data-attribute=age]")).to_contain_text("31-35 years (range 4)")
+    expect(review.locator("tr[data-attribute=height_cm]")).to_contain_text("178 cm (exact)")
+    page.get_by_label("I have read these answers back to the witness").check()
+    page.get_by_role("button", name="Submit the statement").click()
+    expect(page.get_by_role("heading", name="Statement submitted")).to_be_visible()
+    [s] = statements(server, case_id)
+    assert s["description"]["age"] == {"from": 31, "to": 35}
+    assert s["description"]["height_cm"] == 178
+
+
+def test_enter_twice_on_the_last_question_does_not_submit(page: Page, server: Server, vocabulary: dict) -> None:
+    """Issue 19 item 6: the review put the focus on Submit, so Enter, Enter stored an immutable statement."""
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    start_dialogue(page, case_id)
+    through_opening_steps(page)
+    order = vocabulary["dialogue_order"]
+    for key in order:
+        low, _ = number_range(vocabulary, key)
+        page.keyboard.type(say_for(vocabulary, key, low + 1))
+        page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_have_text("Review the statement")
+    page.keyboard.press("Enter")
+    page.keyboard.press("Enter")
+    submit = page.get_by_role("button", name="Submit the statement")
+    expect(submit).to_be_disabled()
+    expect(page.get_by_role("heading", name="Statement submitted")).to_have_count(0)
+    assert statements(server, case_id) == []
+    box = page.get_by_label("I have read these answers back to the witness")
+    box.focus()
+    page.keyboard.press("Enter")  # Enter on the box neither ticks it nor submits
+    expect(box).not_to_be_checked()
+    page.keyboard.press("Space")
+    expect(submit).to_be_enabled()
+    submit.click()
+    expect(page.get_by_role("heading", name="Statement submitted")).to_be_visible()
+    assert len(statements(server, case_id)) == 1
+
+
+def test_digits_typed_after_a_click_on_blank_space_still_answer(page: Page, server: Server, vocabulary: dict) -> None:
+    """Issue 19 item 10: a click on blank space took the focus away and typed digits did nothing, silently."""
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    start_dialogue(page, case_id)
+    through_opening_steps(page)
+    expect(page.locator("h2.question")).to_contain_text("Gender")
+    box = page.locator("main").bounding_box()
+    assert box is not None
+    page.mouse.click(box["x"] + box["width"] - 8, box["y"] + box["height"] - 8)  # blank space of <main>
+    expect(page.get_by_label("Number said by the witness")).not_to_be_focused()
+    page.keyboard.type("2")
+    expect(page.get_by_label("Number said by the witness")).to_be_focused()
+    expect(page.get_by_label("Number said by the witness")).to_have_value("2")
+    page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_contain_text("Age")
+    assert draft_when(server, case_id, lambda d: "gender" in d["answers"])["answers"]["gender"]["number"] == 2

@@ -57,7 +57,7 @@ def to_attribute(page: Page, vocabulary: dict, key: str) -> dict:
     for earlier in order[: order.index(key)]:
         attribute = next(a for a in vocabulary["attributes"] if a["key"] == earlier)
         expect(page.locator("h2.question")).to_contain_text(attribute["label"])
-        page.keyboard.type("1")
+        page.keyboard.type("range 1" if attribute["kind"] == "interval" else "1")  # a bare 1 is no age
         page.keyboard.press("Enter")
     attribute = next(a for a in vocabulary["attributes"] if a["key"] == key)
     expect(page.locator("h2.question")).to_contain_text(attribute["label"])

@@ -1,8 +1,11 @@
-// One attribute, asked as NAO asked it: the question, numbered pictures (or bands), and the number the
-// witness says, types or clicks; a number outside the range is asked again.
+// One attribute, asked as NAO asked it: the question, numbered pictures (or ranges), and the number the
+// witness says, types or clicks; a number outside the range is asked again. An age or a height is said
+// as years or centimetres, a numbered range as "range 4" (intervals.ts): a bare number that fits both
+// is asked back.
 import { type FormEvent, type KeyboardEvent, type ReactElement, useEffect, useRef, useState } from "react";
 import { canListen, listenOnce, spokenNumber } from "../speech";
-import { type Attribute, type Choice, choiceOf, useVocabulary } from "../vocabulary";
+import { type Attribute, type Choice, saidKey, useVocabulary, valueLabel } from "../vocabulary";
+import { intervalHelp, type Reading, readInterval, spokenInterval } from "./intervals";
 import { Robot } from "./Robot";
 import type { Answer, Confidence } from "./state";
 
@@ -28,25 +31,33 @@ function rangeText(choices: Choice[]): { min: number; max: number; text: string 
 export function questionFor(attribute: Attribute, choices: Choice[], position: number, total: number): string {
   const { text } = rangeText(choices);
   const lead = `Question ${position} of ${total}. ${attribute.question}`;
+  if (attribute.kind === "interval") return `${lead} Say ${intervalHelp(attribute, choices)}.`;
   if (choices.length <= 3) return `${lead} Say ${choices.map((c) => `${c.number} for ${c.label}`).join(", or ")}.`;
-  const what = attribute.kind === "interval" ? "the number of the range" : "the number of the closest picture";
-  return `${lead} Say ${what}, ${text}.`;
+  return `${lead} Say the number of the closest picture, ${text}.`;
+}
+
+/** True when a key press belongs to a field (typing there is not an answer said to the robot). */
+function typingIn(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target instanceof HTMLInputElement) return !["radio", "checkbox", "button", "submit"].includes(target.type);
+  return target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement || target.isContentEditable;
 }
 
 export function AttributeStep({ attribute, choices, position, total, answer, onAnswer, onNext, onBack, nextLabel }: Props) {
-  const { vocabulary } = useVocabulary();
   const question = questionFor(attribute, choices, position, total);
   const range = rangeText(choices);
+  const interval = attribute.kind === "interval";
+  const help = interval ? intervalHelp(attribute, choices) : range.text;
   const [line, setLine] = useState({ text: question, key: 0 });
   const [typed, setTyped] = useState("");
-  const [exact, setExact] = useState(answer?.exact && answer.value !== null ? String(answer.value) : "");
+  const [asking, setAsking] = useState<Reading[] | null>(null);
   const [listening, setListening] = useState<null | (() => void)>(null);
   const [hint, setHint] = useState("");
   const reasked = useRef(answer?.reasked ?? 0);
   const numberInput = useRef<HTMLInputElement>(null);
+  const { vocabulary } = useVocabulary();
   const confidence: Confidence = answer?.confidence ?? "sure";
   const selected = answer && answer.value !== null ? answer.number : null;
-  const interval = attribute.kind === "interval";
   const marks = vocabulary.special_marks;
   const markGrid = marks.length > 0 && marks.every((m) => choices.some((c) => c.value === m.code));
 
@@ -56,15 +67,46 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
     // eslint-disable-next-line react-hooks/exhaustive-deps
   }, []);
 
+  // A digit typed anywhere on the page (after a click on blank space too) goes to the number field, as if
+  // said to the robot: focus on <main> or <body> must not swallow it silently.
+  useEffect(() => {
+    const onKey = (event: globalThis.KeyboardEvent) => {
+      if (event.defaultPrevented || event.ctrlKey || event.metaKey || event.altKey || typingIn(event.target)) return;
+      if (!/^\d$/.test(event.key)) return;
+      event.preventDefault();
+      setTyped((t) => (document.activeElement === numberInput.current ? t + event.key : event.key));
+      numberInput.current?.focus();
+    };
+    document.addEventListener("keydown", onKey);
+    return () => document.removeEventListener("keydown", onKey);
+  }, []);
+
   const say = (text: string) => setLine((l) => ({ text, key: l.key + 1 }));
 
-  const choose = (choice: Choice, how: Confidence = confidence === "unknown" ? "sure" : confidence) => {
-    onAnswer({ value: choice.value, number: choice.number, confidence: how, reasked: reasked.current });
-    setExact("");
+  const record = (reading: Reading, how: Confidence = confidence === "unknown" ? "sure" : confidence) => {
+    onAnswer({ value: reading.value, number: reading.number, confidence: how, exact: reading.exact, reasked: reasked.current });
+    setAsking(null);
   };
 
-  /** What the witness said or typed: a valid number answers and moves on; any other is asked again. */
+  const choose = (choice: Choice, how: Confidence = confidence === "unknown" ? "sure" : confidence) => {
+    onAnswer({ value: choice.value, number: choice.number, confidence: how, exact: false, reasked: reasked.current });
+    setAsking(null);
+  };
+
+  /** What the witness said or typed: a clear answer answers and moves on; any other is asked again. */
   const heard = (raw: string, number: number | null): boolean => {
+    if (interval) {
+      const out = readInterval(raw, attribute, choices);
+      if (out.kind === "answer") {
+        record(out.reading);
+        onNext();
+        return true;
+      }
+      reasked.current += 1;
+      setAsking(out.kind === "ask" ? out.readings : null);
+      say(out.says);
+      return false;
+    }
     const choice = number === null ? undefined : choices.find((c) => c.number === number);
     if (choice) {
       choose(choice);
@@ -86,11 +128,11 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
       numberInput.current?.focus();
       return;
     }
-    if (answer && (answer.value !== null || answer.confidence === "unknown")) {
+    if (!asking && answer && (answer.value !== null || answer.confidence === "unknown")) {
       onNext();
       return;
     }
-    say(`Please say ${range.text}, or choose “don't know”.`);
+    say(asking ? `Please choose which the witness meant, or say ${help}.` : `Please say ${help}, or choose “don't know”.`);
     numberInput.current?.focus();
   };
 
@@ -98,21 +140,6 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
     if (value === "unknown") onAnswer({ value: null, number: null, confidence: "unknown", reasked: reasked.current });
     else if (answer && answer.value !== null) onAnswer({ ...answer, confidence: value });
     else onAnswer({ value: null, number: null, confidence: value, reasked: reasked.current });
-  };
-
-  const useExact = (event: FormEvent) => {
-    event.preventDefault();
-    const v = Number(exact);
-    const min = attribute.minimum ?? -Infinity;
-    const max = attribute.maximum ?? Infinity;
-    if (!exact || !Number.isFinite(v) || v < min || v > max) {
-      say(`I heard ${exact || "nothing"}; please give a number from ${attribute.minimum} to ${attribute.maximum} ${attribute.unit ?? ""}.`.replace(/\s+\./, "."));
-      return;
-    }
-    const value = attribute.unit === "years" ? Math.round(v) : Math.round(v * 10) / 10;
-    const band = choiceOf(vocabulary, attribute, choices, value);
-    onAnswer({ value, number: band?.number ?? null, confidence: confidence === "unknown" ? "sure" : confidence, exact: true, reasked: reasked.current });
-    onNext();
   };
 
   const listen = () => {
@@ -132,6 +159,12 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
           onNext();
           return;
         }
+        if (interval) {
+          const readings = transcripts.map((t) => spokenInterval(t, spokenNumber));
+          const clear = readings.find((r) => readInterval(r, attribute, choices).kind === "answer");
+          heard(clear ?? readings[0] ?? "", null);
+          return;
+        }
         const numbers = transcripts.map(spokenNumber);
         const valid = numbers.find((n) => n !== null && choices.some((c) => c.number === n));
         heard(transcripts[0] ?? "", valid ?? numbers.find((n) => n !== null) ?? null);
@@ -140,22 +173,17 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
       .finally(() => setListening(null));
   };
 
-  // A digit typed anywhere on the step goes to the number field, as if said to the robot.
+  // Enter on a picture's radio answers the step, as Enter in the number field does.
   const onKeyDown = (event: KeyboardEvent<HTMLDivElement>) => {
     const target = event.target as HTMLElement;
-    const typing = target instanceof HTMLInputElement && target.type !== "radio" || target instanceof HTMLTextAreaElement;
-    if (!typing && /^\d$/.test(event.key) && !event.ctrlKey && !event.metaKey && !event.altKey) {
-      event.preventDefault();
-      setTyped(event.key);
-      numberInput.current?.focus();
-    } else if (event.key === "Enter" && target instanceof HTMLInputElement && target.type === "radio") {
+    if (event.key === "Enter" && target instanceof HTMLInputElement && target.type === "radio") {
       event.preventDefault();
       target.form?.requestSubmit();
     }
   };
 
   const card = (choice: Choice, label = choice.label) => (
-    <label key={String(choice.value)} className={`choice${selected === choice.number ? " chosen" : ""}`}>
+    <label key={saidKey(choice.value)} className={`choice${selected === choice.number ? " chosen" : ""}`}>
       <input
         type="radio"
         name={`choice-${attribute.key}`}
@@ -165,15 +193,19 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
         className="sr-only"
       />
       <span className="number" aria-hidden="true">
+        {interval ? <small>range </small> : null}
         {choice.number}
       </span>
-      {choice.picture ? <img src={choice.picture} alt="" width={120} height={156} /> : null}
+      {choice.picture ? <img src={choice.picture} alt="" width={160} height={208} /> : null}
       <span className="label">
-        <span className="sr-only">{choice.number}: </span>
+        <span className="sr-only">{interval ? `Range ${choice.number}` : choice.number}: </span>
         {label}
       </span>
     </label>
   );
+
+  const fieldLabel = interval ? `${attribute.label} said by the witness` : "Number said by the witness";
+  const recorded = interval && answer && answer.value !== null ? valueLabel(vocabulary, attribute.key, answer.value) : null;
 
   return (
     <div className="step" onKeyDown={onKeyDown}>
@@ -185,27 +217,17 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
           </span>
           {attribute.label}
         </h2>
-        <fieldset className={`choices${interval ? " bands" : ""}${markGrid ? " marks" : ""}`}>
-          <legend>
-            {interval ? "Ranges" : "Pictures"}, numbered {range.min} to {range.max}
-          </legend>
-          {markGrid ? (
-            <MarkGrid choices={choices} card={card} />
-          ) : (
-            <div className="grid">{choices.map((c) => card(c))}</div>
-          )}
-        </fieldset>
         <div className="answer-row">
-          <label className="number-field">
-            Number said by the witness
+          <label className={`number-field${interval ? " interval" : ""}`}>
+            {fieldLabel}
             <input
               ref={numberInput}
-              inputMode="numeric"
+              inputMode={interval ? "text" : "numeric"}
               autoComplete="off"
               value={typed}
               onChange={(e) => setTyped(e.target.value)}
               aria-describedby="number-help"
-              size={4}
+              size={interval ? 10 : 4}
             />
           </label>
           <button type="button" onClick={listen} disabled={!canListen()} aria-pressed={listening !== null}>
@@ -218,9 +240,48 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
             </small>
           ) : null}
           <small id="number-help" className="help">
-            Type {range.text} and press Enter, click a {interval ? "range" : "picture"}, or use the microphone.
+            {interval
+              ? `Type ${attribute.unit === "years" ? "the age in years (33)" : "the height in centimetres (178)"}, a range of the witness's own (${attribute.unit === "years" ? "31-35" : "174-183"}), or “range” and a number below (range 4); or click a range. Press Enter.`
+              : `Type ${range.text} and press Enter, click a picture, or use the microphone.`}
           </small>
+          {recorded ? (
+            <p className="recorded" role="status">
+              Recorded: <strong>{recorded}</strong>
+              {answer?.exact ? " (exact)" : " (a range)"}
+            </p>
+          ) : null}
         </div>
+        {asking ? (
+          <div className="ask-back" role="group" aria-labelledby="ask-back-title">
+            <p id="ask-back-title">
+              <strong>Which did the witness mean?</strong> Nothing is recorded until you choose.
+            </p>
+            <div className="buttons">
+              {asking.map((r) => (
+                <button
+                  key={r.label}
+                  type="button"
+                  onClick={() => {
+                    record(r);
+                    onNext();
+                  }}
+                >
+                  {r.label}
+                </button>
+              ))}
+            </div>
+          </div>
+        ) : null}
+        <fieldset className={`choices${interval ? " bands" : ""}${markGrid ? " marks" : ""}`}>
+          <legend>
+            {interval ? `Numbered ranges, ${range.min} to ${range.max} (say “range” and the number)` : `Pictures, numbered ${range.min} to ${range.max}`}
+          </legend>
+          {markGrid ? (
+            <MarkGrid choices={choices} card={card} />
+          ) : (
+            <div className="grid">{choices.map((c) => card(c))}</div>
+          )}
+        </fieldset>
         <fieldset className="confidence">
           <legend>How sure is the witness?</legend>
           {(["sure", "unsure", "unknown"] as const).map((value) => (
@@ -239,15 +300,6 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
           </button>
         </div>
       </form>
-      {interval ? (
-        <form className="exact" onSubmit={useExact}>
-          <label>
-            Or the exact {attribute.label.toLowerCase()} ({attribute.unit}), if the witness knows it
-            <input type="number" min={attribute.minimum ?? undefined} max={attribute.maximum ?? undefined} step={attribute.unit === "years" ? 1 : 0.5} value={exact} onChange={(e) => setExact(e.target.value)} />
-          </label>
-          <button type="submit">Use this {attribute.unit === "years" ? "age" : "height"}</button>
-        </form>
-      ) : null}
     </div>
   );
 }

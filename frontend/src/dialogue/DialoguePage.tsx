@@ -125,13 +125,19 @@ export function DialoguePage({ caseId }: { caseId: number }) {
   const c = theCase.data;
   const index = steps.indexOf(state.step);
   const update = (patch: Partial<DialogueState>) => change((s) => ({ ...s, ...patch }), false);
-  const go = (step: string, fromReview = false) => change((s) => ({ ...s, step, from_review: fromReview }), true);
-  const move = (by: number) =>
+  // The "Resumed" notice is shown on the step the dialogue resumed at, once: moving on dismisses it.
+  const go = (step: string, fromReview = false) => {
+    setResumedAt(null);
+    change((s) => ({ ...s, step, from_review: fromReview }), true);
+  };
+  const move = (by: number) => {
+    setResumedAt(null);
     change((s) => {
       if (s.from_review && by > 0) return { ...s, step: "review", from_review: false };
       const at = steps.indexOf(s.step);
       return { ...s, step: steps[Math.min(Math.max(at + by, 0), steps.length - 1)], from_review: false };
     }, true);
+  };
   const next = () => move(1);
   const back = () => move(-1);
   const nextLabel = state.from_review ? "Back to the review" : index === steps.length - 2 ? "Review the answers" : "Next";

@@ -1,19 +1,19 @@
 // The dialogue's state: what is kept in the server-side draft after every answer, and what is submitted.
 import type { StatementCreate } from "../client/types.gen";
-import type { Code, Vocabulary } from "../vocabulary";
-import { dialogueAttributes } from "../vocabulary";
+import type { Said, Vocabulary } from "../vocabulary";
+import { bandRange, bandsOf, dialogueAttributes, isRange } from "../vocabulary";
 
 export type Confidence = "sure" | "unsure" | "unknown";
 
 export const CONFIDENCE_LABELS: Record<string, string> = { sure: "sure", unsure: "not sure", unknown: "don't know" };
 
 export interface Answer {
-  /** The stored value (a code, or years / cm); null when the witness does not know. */
-  value: Code | null;
+  /** The answer as said: a code, exact years / cm, or a range `{from, to}`; null when not known. */
+  value: Said | null;
   confidence: Confidence;
   /** The number the witness gave (picture or band number), null for "don't know". */
   number: number | null;
-  /** True when an exact age or height was given instead of a band. */
+  /** True when an exact age or height was given instead of a range. */
   exact?: boolean;
   /** Numbers heard that were out of range before this answer (NAO re-asked each time). */
   reasked?: number;
@@ -60,16 +60,24 @@ export function restoreState(data: unknown, vocabulary: Vocabulary): DialogueSta
   const d = data as Partial<DialogueState> | null;
   if (!d || d.format !== DRAFT_FORMAT || typeof d.answers !== "object" || d.answers === null) return null;
   const steps = stepsOf(vocabulary);
+  // Drafts saved before ranges were kept as said held a picked range as its middle value: the range again.
+  const answers = { ...d.answers } as Record<string, Answer>;
+  for (const attribute of dialogueAttributes(vocabulary)) {
+    const a = answers[attribute.key];
+    const band = a && !a.exact && typeof a.value === "number" ? bandsOf(vocabulary, attribute).find((b) => b.code === a.number) : undefined;
+    if (a && band && !isRange(a.value)) answers[attribute.key] = { ...a, value: bandRange(attribute, band) };
+  }
   return {
     ...initialState(typeof d.witness === "string" ? d.witness : ""),
     ...d,
+    answers,
     step: typeof d.step === "string" && steps.includes(d.step) ? d.step : "witness",
   } as DialogueState;
 }
 
 /** The statement the API stores (StatementCreate): every attribute, unknown ones as null. */
 export function toStatement(state: DialogueState, vocabulary: Vocabulary): StatementCreate {
-  const description: Record<string, Code | null> = {};
+  const description: Record<string, Said | null> = {};
   const confidences: Record<string, Confidence> = {};
   for (const attribute of dialogueAttributes(vocabulary)) {
     const answer = state.answers[attribute.key];

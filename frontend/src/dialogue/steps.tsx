@@ -4,7 +4,7 @@ import { call } from "../api";
 import { compositeSvg } from "../client/sdk.gen";
 import { canListen, listenOnce } from "../speech";
 import { DataTable, ErrorMessage } from "../ui";
-import { type Choice, choiceOf, dialogueAttributes, useVocabulary } from "../vocabulary";
+import { type Choice, choiceOf, dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 import { Robot } from "./Robot";
 import { CONFIDENCE_LABELS, type DialogueState, toStatement } from "./state";
 
@@ -173,12 +173,17 @@ export function ReviewStep({ state, choicesOf, onChange, onBack, onSubmit, busy,
   const { vocabulary } = useVocabulary();
   const attributes = dialogueAttributes(vocabulary);
   const missing = attributes.filter((a) => !state.answers[a.key]);
-  const submitButton = useFocusFirst<HTMLButtonElement>();
+  // The heading takes the focus, never Submit: Enter pressed twice on the last question must not store an
+  // immutable statement. Submitting needs the read-back box ticked first.
+  const heading = useFocusFirst<HTMLHeadingElement>();
+  const [readBack, setReadBack] = useState(false);
   const composite = useComposite(JSON.stringify(toStatement(state, vocabulary).description));
   return (
     <div className="step">
       <Robot sayKey="review" says="Thank you. Here is everything you told me. Please check each answer before the statement is submitted." />
-      <h2 className="question">Review the statement</h2>
+      <h2 className="question" tabIndex={-1} ref={heading}>
+        Review the statement
+      </h2>
       <div className="review-layout">
       <DataTable
         label="Answers to review"
@@ -234,7 +239,9 @@ export function ReviewStep({ state, choicesOf, onChange, onBack, onSubmit, busy,
                   <span className="review-answer">
                     {choice?.picture ? <img src={choice.picture} alt="" width={48} height={62} /> : null}
                     <span>
-                      {answer.exact ? `${answer.value} ${a.unit ?? ""} (range ${choice?.number ?? "?"}: ${choice?.label ?? ""})` : `${choice?.number ?? answer.number}: ${choice?.label ?? String(answer.value)}`}
+                      {a.kind === "interval"
+                        ? `${valueLabel(vocabulary, a.key, answer.value)}${answer.exact ? " (exact)" : answer.number !== null ? ` (range ${answer.number})` : " (a range)"}`
+                        : `${choice?.number ?? answer.number}: ${choice?.label ?? String(answer.value)}`}
                     </span>
                   </span>
                 )}
@@ -263,11 +270,15 @@ export function ReviewStep({ state, choicesOf, onChange, onBack, onSubmit, busy,
       ) : null}
       {!state.viewing_condition ? <p className="notice">The viewing condition is missing: “Change” it before submitting.</p> : null}
       <ErrorMessage error={error} title="The statement was not submitted" />
+      <label className="check read-back">
+        <input type="checkbox" checked={readBack} onChange={(e) => setReadBack(e.target.checked)} onKeyDown={(e) => e.key === "Enter" && e.preventDefault()} />
+        I have read these answers back to the witness, and the witness agrees with them
+      </label>
       <div className="step-nav">
         <button type="button" onClick={onBack}>
           Back
         </button>
-        <button ref={submitButton} type="button" className="primary" onClick={onSubmit} disabled={busy || !state.viewing_condition || !state.witness.trim()}>
+        <button type="button" className="primary" onClick={onSubmit} disabled={busy || !readBack || !state.viewing_condition || !state.witness.trim()}>
           {busy ? "Submitting…" : "Submit the statement"}
         </button>
       </div>

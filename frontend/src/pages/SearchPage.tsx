@@ -8,7 +8,7 @@ import { CONFIDENCE_LABELS } from "../dialogue/state";
 import { createSketch, personComposite } from "../sketches";
 import { Link, navigate, useLocation } from "../router";
 import { ErrorMessage, Loading, PageTitle, TableWrap, useAsync } from "../ui";
-import { type Attribute, type Choice, choiceOf, choicesFor, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
+import { type Attribute, type Choice, choicesFor, saidKey, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
 
 const PAGE_SIZES = [10, 20, 30];
 const FETCH_LIMIT = 100;
@@ -57,7 +57,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
   const attributes = dialogueAttributes(vocabulary);
   const chosen = current.filter((s) => selected?.includes(s.id));
   const described = (s: StatementOut): Description => ({ ...s.description, ...(edits[s.id] ?? {}) });
-  const changed = chosen.some((s) => Object.keys(edits[s.id] ?? {}).some((k) => String(edits[s.id][k] ?? "") !== String(s.description[k] ?? "")));
+  const changed = chosen.some((s) => Object.keys(edits[s.id] ?? {}).some((k) => saidKey(edits[s.id][k]) !== saidKey(s.description[k])));
 
   const search = async (event?: FormEvent) => {
     event?.preventDefault();
@@ -256,26 +256,26 @@ function Refine({ vocabulary, attributes, statements, edits, setEdits, choices }
                   {statements.map((s) => {
                     const value = edits[s.id]?.[a.key] !== undefined ? edits[s.id][a.key] : s.description[a.key];
                     const original = s.description[a.key];
-                    const current = choiceOf(vocabulary, a, options, value as never);
-                    const isEdited = edits[s.id]?.[a.key] !== undefined && String(edits[s.id][a.key] ?? "") !== String(original ?? "");
+                    const isEdited = edits[s.id]?.[a.key] !== undefined && saidKey(edits[s.id][a.key]) !== saidKey(original);
+                    // The answer as said is always one of the options (an exact age, a range of its own).
+                    const asSaid = value !== null && value !== undefined && !options.some((o) => saidKey(o.value) === saidKey(value));
                     return (
                       <td key={s.id} className={isEdited ? "edited" : ""}>
                         <select
                           aria-label={`${a.label} for ${s.witness}`}
-                          value={value === null || value === undefined ? "" : a.kind === "interval" && current ? String(current.value) : String(value)}
+                          value={saidKey(value)}
                           onChange={(e) => {
                             const raw = e.target.value;
-                            const choice = options.find((o) => String(o.value) === raw);
-                            setEdits({ ...edits, [s.id]: { ...(edits[s.id] ?? {}), [a.key]: raw === "" ? null : choice ? choice.value : raw } });
+                            const choice = options.find((o) => saidKey(o.value) === raw);
+                            const next = raw === "" ? null : choice ? choice.value : saidKey(value) === raw ? value : raw;
+                            setEdits({ ...edits, [s.id]: { ...(edits[s.id] ?? {}), [a.key]: next } });
                           }}
                         >
                           <option value="">unknown</option>
-                          {a.kind === "interval" && value !== null && value !== undefined && (!current || String(current.value) !== String(value)) ? (
-                            <option value={String(value)}>{valueLabel(vocabulary, a.key, value)}</option>
-                          ) : null}
+                          {asSaid ? <option value={saidKey(value)}>{valueLabel(vocabulary, a.key, value)}</option> : null}
                           {options.map((o) => (
-                            <option key={String(o.value)} value={String(o.value)}>
-                              {o.number}: {o.label}
+                            <option key={saidKey(o.value)} value={saidKey(o.value)}>
+                              {a.kind === "interval" ? `range ${o.number}` : o.number}: {o.label}
                             </option>
                           ))}
                         </select>
