@@ -8,6 +8,8 @@ disagree with each other: ``THESIS_DEPARTURES`` (served in the vocabulary) and d
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -159,7 +161,7 @@ class Band:
 
 
 def _age_bands() -> tuple[Band, ...]:
-    bands = [Band(0, 10, 14, "10-14 (below Table 3.3.2)"), Band(1, 15, 20, "15-20")]
+    bands = [Band(0, 10, 14, "10-14"), Band(1, 15, 20, "15-20")]
     low = 21
     while low <= AGE.maximum:
         high = min(low + 4, AGE.maximum)
@@ -183,6 +185,79 @@ def _height_bands() -> tuple[Band, ...]:
 
 AGE_BANDS: tuple[Band, ...] = _age_bands()
 HEIGHT_BANDS: tuple[Band, ...] = _height_bands()
+
+
+def _half_up(x: float) -> int:
+    return int(math.floor(x + 0.5))
+
+
+def band_range(key: str, band: Band) -> dict[str, int]:
+    """The answer a witness's pick of ``band`` is stored as: its bounds (heights in whole cm, so
+    5.7-6.0 ft = 174-183 cm)."""
+    if key == "age":
+        return {"from": int(band.low), "to": int(band.high)}
+    return {"from": _half_up(band.low), "to": _half_up(band.high)}
+
+
+def bands_for(key: str) -> tuple[Band, ...]:
+    return AGE_BANDS if key == "age" else HEIGHT_BANDS
+
+
+def picked_band(key: str, value: object) -> Band | None:
+    """The band whose pick a range answer is (``band_range`` equal to it), else None."""
+    if not isinstance(value, dict):
+        return None
+    for band in bands_for(key):
+        given = band_range(key, band)
+        if float(given["from"]) == float(value["from"]) and float(given["to"]) == float(value["to"]):
+            return band
+    return None
+
+
+def bands_of_range(key: str, low: float, high: float) -> list[int]:
+    """Table 3.3.2 bands a range covers. Ages: every band sharing a year with it. Heights: every band it
+    overlaps by more than 1 cm (a band pick's whole-cm bounds, 174-183 for (173.74, 182.88], stay one
+    band); a range narrower than that: the band of its middle."""
+    if key == "age":
+        return [b.code for b in AGE_BANDS if b.low <= high and b.high >= low]
+    codes = [b.code for b in HEIGHT_BANDS if min(high, b.high) - max(low, b.low) > 1.0]
+    return codes or [height_band((low + high) / 2)]
+
+
+def console_midpoint(key: str, band: Band) -> int:
+    """What the console stored for a pick of ``band`` before issue 19: the band's middle rounded half up
+    (JavaScript's Math.round). Migration 0005 reads such values back as the band's range."""
+    return _half_up((band.low + band.high) / 2)
+
+
+def _number_text(value: float) -> str:
+    return str(int(value)) if float(value).is_integer() else f"{float(value):g}"
+
+
+def said_text(key: str, value: object) -> str:
+    """An answer quoted as the witness gave it: "31-35 years", "5.7-6.0 ft", "178 cm", "Protruding (4)";
+    "unknown" for no answer."""
+    if value is None:
+        return "unknown"
+    attribute = BY_KEY[key]
+    if key in RANGE_KEYS:
+        if isinstance(value, dict):
+            band = picked_band(key, value)
+            if band is not None:
+                return band_said(key, band)
+            return f"{_number_text(value['from'])}-{_number_text(value['to'])} {attribute.unit}"
+        return f"{_number_text(value)} {attribute.unit}"  # type: ignore[arg-type]
+    label = attribute.values.get(value)  # type: ignore[arg-type]
+    if label is None:
+        return str(value)
+    return label if key == "gender" else f"{label} ({value})"
+
+
+def band_said(key: str, band: Band) -> str:
+    """How a band is quoted: "31-35 years", "5.7-6.0 ft", "under 4.5 ft"."""
+    if key == "age":
+        return f"{int(band.low)}-{int(band.high)} years"
+    return band.label
 
 
 def age_band(years: float) -> int:
@@ -213,17 +288,88 @@ class VocabularyError(ValueError):
         super().__init__(message or f"{key}: {value!r} is not allowed; allowed values: {allowed}")
 
 
-def normalize_value(key: str, value: object) -> int | str | None:
+RANGE_KEYS: tuple[str, ...] = ("age", "height_cm")
+_RANGE_TEXT = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*[-\u2013]\s*(\d+(?:\.\d+)?)\s*$")
+
+
+def is_range(value: object) -> bool:
+    """An answer given as a range ``{"from": a, "to": b}`` (age and height only)."""
+    return isinstance(value, dict)
+
+
+def range_text(key: str) -> str:
+    """What a range of ``key`` may be, for an error message."""
+    attribute = BY_KEY[key]
+    whole = "whole years" if attribute is AGE else "cm"
+    return (f"a number {attribute.minimum}-{attribute.maximum} {attribute.unit}, or a range "
+            f'{{"from": a, "to": b}} ({whole}, {attribute.minimum} <= a <= b <= {attribute.maximum}; '
+            f'in CSV "a-b")')
+
+
+def _range_value(key: str, value: object) -> dict[str, int | float]:
+    """A range answer -> ``{"from": a, "to": b}`` in the attribute's units (ages whole years, heights
+    to 0.01 cm); a dict with other keys, a bound out of the domain or from > to is a VocabularyError."""
+    attribute = BY_KEY[key]
+    allowed = range_text(key)
+    if isinstance(value, str):
+        match = _RANGE_TEXT.match(value)
+        if match is None:
+            raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; allowed: {allowed}")
+        bounds: list[object] = [match.group(1), match.group(2)]
+    else:
+        if not isinstance(value, dict) or set(value) != {"from", "to"}:
+            raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; a range needs exactly "
+                                  f'"from" and "to"; allowed: {allowed}')
+        bounds = [value["from"], value["to"]]
+    numbers = []
+    for bound in bounds:
+        if isinstance(bound, bool) or not isinstance(bound, (int, float, str)):
+            raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; allowed: {allowed}")
+        try:
+            number = float(bound)
+        except ValueError:
+            raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; allowed: {allowed}") from None
+        if number != number or not attribute.minimum <= number <= attribute.maximum:  # type: ignore[operator]
+            raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; a range's bounds must lie in "
+                                  f"{attribute.minimum}-{attribute.maximum} {attribute.unit}; allowed: {allowed}")
+        if attribute is AGE and not number.is_integer():
+            raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; ages are whole years; "
+                                  f"allowed: {allowed}")
+        number = round(number, 2)
+        numbers.append(int(number) if attribute is AGE or number.is_integer() else number)
+    if numbers[0] > numbers[1]:
+        raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; \"from\" must not exceed \"to\"; "
+                              f"allowed: {allowed}")
+    return {"from": numbers[0], "to": numbers[1]}
+
+
+def bounds(value: object) -> tuple[float, float] | None:
+    """(low, high) of a stored age or height answer: an exact value is (v, v); None is unknown."""
+    if value is None:
+        return None
+    if isinstance(value, dict):
+        return float(value["from"]), float(value["to"])
+    return float(value), float(value)  # type: ignore[arg-type]
+
+
+def normalize_value(key: str, value: object, *, exact: bool = False) -> int | str | dict | None:
     """One answer -> its stored form, or None for unknown. Raises VocabularyError when out of domain.
 
     Accepts codes as int or numeric strings (CSV cells, speech), gender as M/F (any case) or
-    male/female, ages and heights as numbers (heights rounded to 0.01 cm, ages to whole years).
+    male/female, ages and heights as numbers (heights rounded to 0.01 cm, ages to whole years), or, as
+    the witness said them, as ranges ``{"from": a, "to": b}`` or text "a-b" (CSV), stored as
+    ``{"from": a, "to": b}``. ``exact``: a person record's value, never a range.
     """
     attribute = BY_KEY.get(key)
     if attribute is None:
         raise VocabularyError(key, value, f"unknown attribute {key!r}; known: {', '.join(ATTRIBUTE_KEYS)}")
     if value is None or (isinstance(value, str) and value.strip() == ""):
         return None
+    if key in RANGE_KEYS and (isinstance(value, dict) or (isinstance(value, str) and _RANGE_TEXT.match(value))):
+        if exact:
+            raise VocabularyError(key, value, f"{key}: {value!r} is not allowed; a record's {attribute.label.lower()}"
+                                  f" is one number: {attribute.minimum}-{attribute.maximum} {attribute.unit}")
+        return _range_value(key, value)
     if attribute is GENDER:
         text = str(value).strip().upper()
         text = {"MALE": "M", "FEMALE": "F", "MAN": "M", "WOMAN": "F"}.get(text, text)
@@ -314,9 +460,11 @@ def as_dict() -> dict[str, object]:
             }
             for a in ATTRIBUTES
         ],
-        "age_bands": [{"code": b.code, "low": b.low, "high": b.high, "label": b.label} for b in AGE_BANDS],
+        "age_bands": [{"code": b.code, "low": b.low, "high": b.high, "label": b.label,
+                       "range": band_range("age", b), "said": band_said("age", b)} for b in AGE_BANDS],
         "height_bands": [
-            {"code": b.code, "low_cm": b.low, "high_cm": b.high, "label": b.label} for b in HEIGHT_BANDS
+            {"code": b.code, "low_cm": b.low, "high_cm": b.high, "label": b.label,
+             "range": band_range("height_cm", b), "said": band_said("height_cm", b)} for b in HEIGHT_BANDS
         ],
         "von_luschan": [{"low": lo, "high": hi, "face_tone": tone} for lo, hi, tone in VON_LUSCHAN_BANDS],
         "special_marks": [

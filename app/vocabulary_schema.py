@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pydantic import BaseModel
+from pydantic import BaseModel, ConfigDict, Field
 
 
 class ValueOut(BaseModel):
@@ -23,11 +23,20 @@ class AttributeOut(BaseModel):
     values: list[ValueOut]
 
 
+class RangeOut(BaseModel):
+    model_config = ConfigDict(populate_by_name=True)
+
+    from_: int | float = Field(alias="from", serialization_alias="from")
+    to: int | float
+
+
 class AgeBandOut(BaseModel):
     code: int
     low: float
     high: float
     label: str
+    range: RangeOut = Field(description="the answer a pick of this band is sent and stored as")
+    said: str = Field(description="how the band is quoted, e.g. '31-35 years'")
 
 
 class HeightBandOut(BaseModel):
@@ -35,6 +44,8 @@ class HeightBandOut(BaseModel):
     low_cm: float
     high_cm: float
     label: str
+    range: RangeOut = Field(description="the answer a pick of this band is sent and stored as (whole cm)")
+    said: str = Field(description="how the band is quoted, e.g. '5.7-6.0 ft'")
 
 
 class VonLuschanOut(BaseModel):

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
+from typing_extensions import TypedDict
+
 from pydantic import ConfigDict, Field, field_validator, model_validator
 
 from app import vocabulary as vocab
@@ -26,6 +28,11 @@ def _check_keys(data: Any, known: set[str]) -> Any:
     return data
 
 
+# A range as the witness said it, inclusive (app.vocabulary.normalize_value checks the bounds).
+AgeRange = TypedDict("AgeRange", {"from": int, "to": int})
+HeightRange = TypedDict("HeightRange", {"from": int | float, "to": int | float})
+
+
 class Description(InputModel):
     """What a witness said: any answer may be missing or null (unknown)."""
 
@@ -34,8 +41,12 @@ class Description(InputModel):
         "eyebrow": 1, "lip": 6, "nose": 1, "special_mark": 1}})
 
     gender: Literal["M", "F"] | None = Field(default=None, description="M or F")
-    age: int | None = Field(default=None, ge=vocab.AGE.minimum, le=vocab.AGE.maximum, description="years")
-    height_cm: float | None = Field(default=None, ge=vocab.HEIGHT.minimum, le=vocab.HEIGHT.maximum)
+    age: int | AgeRange | None = Field(default=None, description=(
+        f"years ({vocab.AGE.minimum}-{vocab.AGE.maximum}), or a range as the witness said it: "
+        '{"from": 31, "to": 35} (inclusive); kept exactly as given'))
+    height_cm: float | HeightRange | None = Field(default=None, description=(
+        f"centimetres ({vocab.HEIGHT.minimum}-{vocab.HEIGHT.maximum}), or a range as the witness said it: "
+        '{"from": 174, "to": 183}; kept exactly as given'))
     face_type: int | None = Field(default=None, ge=1, le=8)
     face_tone: int | None = Field(default=None, ge=1, le=6)
     eye_shape: int | None = Field(default=None, ge=1, le=8)
@@ -81,7 +92,22 @@ class Description(InputModel):
         return {k: v for k, v in self.answers().items() if v is not None}
 
 
-class PersonAttributes(Description):
+class ExactDescription(Description):
+    """A person record's attributes: measured, so exact (a range is a 422); any may be missing."""
+
+    age: int | None = Field(default=None, ge=vocab.AGE.minimum, le=vocab.AGE.maximum, description="years")
+    height_cm: float | None = Field(default=None, ge=vocab.HEIGHT.minimum, le=vocab.HEIGHT.maximum)
+
+    @field_validator(*vocab.ATTRIBUTE_KEYS, mode="before")
+    @classmethod
+    def _in_domain(cls, value: Any, info: Any) -> Any:
+        try:
+            return vocab.normalize_value(info.field_name, value, exact=True)
+        except vocab.VocabularyError as error:
+            raise ValueError(str(error)) from None
+
+
+class PersonAttributes(ExactDescription):
     """A record in the symbolic criminal database: gender, age and height are measured, so required."""
 
     gender: Literal["M", "F"]

@@ -5,7 +5,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-from app.common.attributes import Description, PersonAttributes
+from app.common.attributes import ExactDescription, PersonAttributes
 from app.common.text import InputModel
 
 EXTERNAL_ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._:/-]{0,63}$"
@@ -18,7 +18,7 @@ class PersonCreate(PersonAttributes):
     notes: str = Field(default="", max_length=10_000)
 
 
-class PersonUpdate(Description):
+class PersonUpdate(ExactDescription):
     """Only the fields sent are changed; a reason is kept in the record's history."""
 
     notes: str | None = Field(default=None, max_length=10_000)

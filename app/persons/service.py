@@ -146,8 +146,9 @@ def restore(session: Session, person_id: int, actor: Actor, reason: str) -> Pers
 
 
 def validate_row(line: int, row_number: int, row: dict[str, str], columns: Iterable[str],
-                 required: Iterable[str]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
-    """One CSV row -> normalised values, or every problem in it."""
+                 required: Iterable[str], *, exact: bool = True) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """One CSV row -> normalised values, or every problem in it. ``exact``: age and height are single
+    numbers (a record's); else a cell "31-35" is a range as the witness said it (a training view's)."""
     values: dict[str, Any] = {}
     errors: list[dict[str, Any]] = []
     required = set(required)
@@ -157,7 +158,7 @@ def validate_row(line: int, row_number: int, row: dict[str, str], columns: Itera
             values[column] = cell
             continue
         try:
-            values[column] = vocab.normalize_value(column, cell)
+            values[column] = vocab.normalize_value(column, cell, exact=exact)
         except vocab.VocabularyError as error:
             errors.append({"row": row_number, "line": line, "column": column, "value": cell,
                            "message": str(error), "allowed": error.allowed})

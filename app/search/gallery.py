@@ -72,10 +72,14 @@ def _encode_rows(rows: Sequence[Mapping[str, object]]) -> tuple[np.ndarray, ...]
     codes = np.zeros((n, len(FACIAL_KEYS)), dtype=np.int8, order="F")
     for i, row in enumerate(rows):
         gender[i] = _gender_code(row.get("gender"))
+        # A range as said stands here by its middle (the training views' columns: docs/search.md); an
+        # EncodedDescription keeps its bounds too.
         if row.get("age") is not None:
-            age[i] = int(row["age"])  # type: ignore[call-overload]
+            low, high = vocab.bounds(row["age"])  # type: ignore[misc]
+            age[i] = int(math.floor((low + high) / 2 + 0.5))
         if row.get("height_cm") is not None:
-            height[i] = float(row["height_cm"])  # type: ignore[arg-type]
+            low, high = vocab.bounds(row["height_cm"])  # type: ignore[misc]
+            height[i] = (low + high) / 2
         for j, key in enumerate(FACIAL_KEYS):
             value = row.get(key)
             if value is not None:
@@ -248,6 +252,25 @@ class EncodedDescription:
     # Per attribute in ATTRIBUTE_KEYS order: 0 = not reported, 1 = sure, 2 = unsure.
     confidence: np.ndarray = field(default_factory=lambda: np.zeros(len(ATTRIBUTE_KEYS), dtype=np.int8))
     condition: int = -1
+    # Age and height as said: (low, high), equal for an exact answer, NaN unknown; ``age`` and ``height``
+    # above hold a range's middle. ``ranges``: the answers given as ranges, {key: {"from", "to"}}.
+    age_low: float = float("nan")
+    age_high: float = float("nan")
+    height_low: float = float("nan")
+    height_high: float = float("nan")
+    ranges: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+
+    def bounds(self, key: str) -> tuple[float, float] | None:
+        """(low, high) of the age or height answer as said; None when unknown."""
+        low, high = (self.age_low, self.age_high) if key == "age" else (self.height_low, self.height_high)
+        if math.isfinite(low):
+            return low, high
+        point = (float(self.age) if self.age >= 0 else None) if key == "age" else (
+            float(self.height) if math.isfinite(self.height) else None)  # built from the columns alone
+        return None if point is None else (point, point)
+
+    def is_range(self, key: str) -> bool:
+        return key in self.ranges
 
     def known(self, key: str) -> bool:
         if key == "gender":
@@ -277,6 +300,8 @@ class EncodedDescription:
         """The answer in vocabulary form (None = unknown)."""
         if key == "gender":
             return GENDER_LABELS[self.gender] if self.gender >= 0 else None
+        if key in self.ranges:
+            return dict(self.ranges[key])
         if key == "age":
             return self.age if self.age >= 0 else None
         if key == "height_cm":
@@ -304,8 +329,13 @@ def encode_description(description: Mapping[str, object], confidence: Mapping[st
         if key not in ATTRIBUTE_KEYS:
             raise ValueError(f"confidence given for unknown attribute {key!r}; known: {', '.join(ATTRIBUTE_KEYS)}")
         conf[ATTRIBUTE_KEYS.index(key)] = _confidence_code(key, value)
+    said = {key: vocab.bounds(description.get(key)) for key in ("age", "height_cm")}
+    nan = (float("nan"), float("nan"))
+    ranges = {key: {"from": value["from"], "to": value["to"]} for key in ("age", "height_cm")
+              if isinstance(value := description.get(key), dict)}
     return EncodedDescription(int(gender[0]), int(age[0]), float(height[0]), np.ascontiguousarray(codes[0]),
-                              conf, condition_code(condition))
+                              conf, condition_code(condition), *(said["age"] or nan), *(said["height_cm"] or nan),
+                              ranges)
 
 
 @dataclass(frozen=True, eq=False)

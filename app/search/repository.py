@@ -21,7 +21,7 @@ from app.views.models import TrainingView
 _GALLERY_COLUMNS = (Person.id, Person.gender, Person.age, Person.height_cm) + tuple(
     getattr(Person, key) for key in FACIAL_KEYS)
 _VIEW_COLUMNS = (TrainingView.person_id, TrainingView.condition, TrainingView.confidences) + tuple(
-    getattr(TrainingView, key) for key in vocab.ATTRIBUTE_KEYS)
+    getattr(TrainingView, key) for key in vocab.ATTRIBUTE_KEYS) + (TrainingView.age_to, TrainingView.height_cm_to)
 
 
 def gallery_rows(session: Session, after_id: int, batch: int) -> list[Row[Any]]:
@@ -43,8 +43,8 @@ def active_count(session: Session) -> int | None:
 
 
 def view_rows(session: Session) -> list[Row[Any]]:
-    """The live training views of live persons, in id order: person id, condition, confidences and the
-    answers (``vocab.ATTRIBUTE_KEYS``' order)."""
+    """The live training views of live persons, in id order: person id, condition, confidences, the
+    answers (``vocab.ATTRIBUTE_KEYS``' order), then ``age_to`` and ``height_cm_to`` (a range's end)."""
     return session.execute(select(*_VIEW_COLUMNS).join(Person, Person.id == TrainingView.person_id)
                            .where(TrainingView.deleted_at.is_(None), Person.deleted_at.is_(None))
                            .order_by(TrainingView.id)).all()

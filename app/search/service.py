@@ -41,6 +41,7 @@ from app.search import repository
 from app.search.gallery import FACIAL_KEYS, GENDER_CODES, Gallery, TrainingViews, encode_description
 from app.search.methods import METHODS, Method, Ranking, create_method, lineup_fillers
 from app.search.schemas import CaseSearchIn, LineupIn, LineupOut, SearchIn, SearchRunOut
+from app.views.models import as_said
 
 log = logging.getLogger("app.search")
 
@@ -98,7 +99,14 @@ def load_views(session: Session, gallery: Gallery) -> TrainingViews:
         return TrainingViews.empty()
     person_rows = gallery.index_of(np.array([r[0] for r in rows], dtype=np.int64))
     keep = person_rows >= 0
-    descriptions = [dict(zip(vocab.ATTRIBUTE_KEYS, r[3:], strict=True)) for r, k in zip(rows, keep, strict=True) if k]
+    n_keys = len(vocab.ATTRIBUTE_KEYS)
+    descriptions = []
+    for r, k in zip(rows, keep, strict=True):
+        if k:
+            answers = dict(zip(vocab.ATTRIBUTE_KEYS, r[3:3 + n_keys], strict=True))
+            answers["age"], answers["height_cm"] = as_said(answers["age"], r[3 + n_keys], answers["height_cm"],
+                                                           r[4 + n_keys])
+            descriptions.append(answers)
     conditions = [r[1] for r, k in zip(rows, keep, strict=True) if k]
     confidences = [{key: value for key, value in (r[2] or {}).items() if key in vocab.ATTRIBUTE_KEYS}
                    for r, k in zip(rows, keep, strict=True) if k]

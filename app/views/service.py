@@ -16,7 +16,7 @@ from app.errors import InvalidInput, NotFound
 from app.persons import repository as persons
 from app.persons.service import validate_row
 from app.views import repository
-from app.views.models import TrainingView
+from app.views.models import TrainingView, as_said, range_columns
 from app.views.schemas import ViewCreate, ViewOut
 
 CONDITIONS = ("viewed", "forensic")
@@ -25,9 +25,11 @@ OPTIONAL_COLUMNS = ("condition", "witness")
 
 
 def to_out(view: TrainingView, external_id: str) -> ViewOut:
+    description = {key: getattr(view, key) for key in vocab.ATTRIBUTE_KEYS}
+    description["age"], description["height_cm"] = as_said(view.age, view.age_to, view.height_cm, view.height_cm_to)
     return ViewOut(id=view.id, person_id=view.person_id, person_external_id=external_id,
                    condition=view.condition, witness=view.witness,
-                   description={key: getattr(view, key) for key in vocab.ATTRIBUTE_KEYS},
+                   description=description,
                    confidences=view.confidences or {}, created_at=view.created_at, created_by=view.created_by)
 
 
@@ -37,7 +39,8 @@ def create(session: Session, data: ViewCreate, actor: Actor) -> tuple[TrainingVi
         raise InvalidInput(f"person_external_id: no active record {data.person_external_id!r}",
                            {"field": "person_external_id"})
     view = TrainingView(person_id=person.id, condition=data.condition, witness=data.witness,
-                        confidences=data.confidences, created_by=actor.username, **data.description.answers())
+                        confidences=data.confidences, created_by=actor.username,
+                        **range_columns(data.description.answers()))
     session.add(view)
     session.flush()
     versions.bump(session, versions.VIEWS)
@@ -55,7 +58,7 @@ def import_csv(session: Session, body: bytes, actor: Actor) -> int:
     errors: list[dict[str, Any]] = []
     clean: list[tuple[int, int, dict[str, Any]]] = []
     for number, (line, row) in enumerate(rows, start=1):
-        values, row_errors = validate_row(line, number, row, VIEW_COLUMNS, required=())
+        values, row_errors = validate_row(line, number, row, VIEW_COLUMNS, required=(), exact=False)
         condition = (row.get("condition") or "viewed").strip().lower()
         if condition not in CONDITIONS:
             row_errors.append({"row": number, "line": line, "column": "condition", "value": row.get("condition"),
@@ -83,7 +86,7 @@ def import_csv(session: Session, body: bytes, actor: Actor) -> int:
     repository.insert_many(session, [
         {"person_id": known[v["person_external_id"]], "condition": v["condition"], "witness": v["witness"],
          "confidences": {}, "created_at": now, "created_by": actor.username, "deleted_at": None,
-         **{key: v[key] for key in vocab.ATTRIBUTE_KEYS}} for _, _, v in clean])
+         **range_columns({key: v[key] for key in vocab.ATTRIBUTE_KEYS})} for _, _, v in clean])
     versions.bump(session, versions.VIEWS)
     record(session, actor, "view.import", object_type="view", detail={"created": len(clean)})
     return len(clean)

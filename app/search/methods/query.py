@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from app import vocabulary as vocab
 from app.search.gallery import (
     ATTRIBUTE_KEYS,
     CONFIDENCE_UNSURE,
@@ -29,6 +30,14 @@ AGE_INTERVAL = 5.0  # years, eq. 3.7
 HEIGHT_INTERVAL = 7.62  # cm, eq. 3.8
 # Heights are stored as float32 of values rounded to 0.01 cm: a tolerance keeps "+-5 cm" inclusive.
 _HEIGHT_EPS = 1e-3
+# A range as said is the filter's window itself (False) or widened by the +-5 windows too (True):
+# measured with ``python -m app evaluate`` in docs/search.md (ranges) and docs/thesis-errata.md.
+WIDEN_RANGES = False
+
+
+def _distance(values: np.ndarray, low: float, high: float) -> np.ndarray:
+    """Distance of each value from [low, high]: 0 inside, else to the nearer bound."""
+    return np.maximum(np.maximum(low - values, values - high), 0.0)
 
 
 def match_score(test: Sequence[int | None], train: Sequence[int | None]) -> float:
@@ -45,9 +54,12 @@ class QueryMethod(Method):
                    "score = agreeing / compared facial attributes (Hamming), ties by age/height closeness.")
     learned = False
 
-    def __init__(self, *, use_confidence: bool = True, approximation_order: bool = True, name: str | None = None):
+    def __init__(self, *, use_confidence: bool = True, approximation_order: bool = True, name: str | None = None,
+                 widen_ranges: bool = WIDEN_RANGES):
         # use_confidence: drop "unsure" answers when no trusted list is given (thesis: trusted features).
+        # widen_ranges: the +-5 windows apply around a range as well (False: the range is the window).
         self.use_confidence = use_confidence
+        self.widen_ranges = widen_ranges
         self.approximation_order = approximation_order
         if name:
             self.name = name
@@ -72,15 +84,15 @@ class QueryMethod(Method):
         if "gender" not in left_out:
             keep &= (gallery.gender == d.gender) | (gallery.gender < 0)
         counts["after_gender"] = int(np.count_nonzero(keep))
-        if "age" not in left_out:  # |age - t| <= 5 as two comparisons on the int16 column
+        if "age" not in left_out:  # low - 5 <= age <= high + 5 as two comparisons on the int16 column
             age = gallery.age
-            keep &= ((age >= d.age - AGE_WINDOW) & (age <= d.age + AGE_WINDOW)) | (age < 0)
+            low, high = self.window("age", d)
+            keep &= ((age >= low) & (age <= high)) | (age < 0)
         counts["after_age"] = int(np.count_nonzero(keep))
         if "height_cm" not in left_out:
             h = gallery.height
-            low = np.float32(d.height - HEIGHT_WINDOW - _HEIGHT_EPS)
-            high = np.float32(d.height + HEIGHT_WINDOW + _HEIGHT_EPS)
-            keep &= ((h >= low) & (h <= high)) | np.isnan(h)
+            low, high = self.window("height_cm", d)
+            keep &= ((h >= np.float32(low - _HEIGHT_EPS)) & (h <= np.float32(high + _HEIGHT_EPS))) | np.isnan(h)
         counts["after_height"] = int(np.count_nonzero(keep))
         counts["applied"] = [k for k in ("gender", "age", "height_cm") if k not in left_out]
         return keep, counts
@@ -128,7 +140,8 @@ class QueryMethod(Method):
         order = np.lexsort(tuple(keys))[:limit]
         top = rows[order]
         answers = [{key: d.answer(key) for key in ATTRIBUTE_KEYS} for d in descriptions]
-        explanations = [self._explain(record, answers, left_outs, float(approx[pos]))
+        windows = [{key: self.window(key, d) for key in ("age", "height_cm") if d.known(key)} for d in descriptions]
+        explanations = [self._explain(record, answers, left_outs, float(approx[pos]), windows)
                         for record, pos in zip(gallery.records(top), order)]
         if len(descriptions) == 1:
             search_space = dict(per_witness[0])
@@ -144,26 +157,39 @@ class QueryMethod(Method):
         return Ranking(self.name, top.astype(np.int64), score[pool][order].astype(np.float64), explanations, stats,
                        candidates)
 
+    def window(self, key: str, d: EncodedDescription) -> tuple[float, float]:
+        """The values the age or height filter admits: the answer +-5 (an exact one); a range itself,
+        or the range +-5 with ``widen_ranges`` (docs/search.md, docs/thesis-errata.md)."""
+        low, high = d.bounds(key)  # type: ignore[misc]
+        if d.is_range(key) and not self.widen_ranges:
+            return low, high
+        width = AGE_WINDOW if key == "age" else HEIGHT_WINDOW
+        return low - width, high + width
+
     @staticmethod
     def _approximation(gallery: Gallery, rows: np.ndarray, d: EncodedDescription, left_out: dict[str, str]):
-        """Eqs. 3.5-3.8 summed: |age diff| / 5 + |height diff| / 7.62; unknown on either side -> 1."""
+        """Eqs. 3.5-3.8 summed: age distance / 5 + height distance / 7.62, the distance from a range being
+        0 inside it; unknown on either side -> 1."""
         out = np.zeros(len(rows), dtype=np.float64)
         if "age" in left_out:
             out += 1.0
         else:
             age = gallery.age[rows].astype(np.float64)
-            out += np.where(age >= 0, np.abs(age - d.age) / AGE_INTERVAL, 1.0)  # eqs. 3.5, 3.7
+            low, high = d.bounds("age")  # type: ignore[misc]
+            out += np.where(age >= 0, _distance(age, low, high) / AGE_INTERVAL, 1.0)  # eqs. 3.5, 3.7
         if "height_cm" in left_out:
             out += 1.0
         else:
             h = gallery.height[rows].astype(np.float64)
+            low, high = d.bounds("height_cm")  # type: ignore[misc]
             with np.errstate(invalid="ignore"):
-                out += np.where(np.isfinite(h), np.abs(h - d.height) / HEIGHT_INTERVAL, 1.0)  # eqs. 3.6, 3.8
+                out += np.where(np.isfinite(h), _distance(h, low, high) / HEIGHT_INTERVAL, 1.0)  # eqs. 3.6, 3.8
         return out
 
     def _explain(self, record: dict[str, object], answers: list[dict[str, object]],
-                 left_outs: list[dict[str, str]], approximation: float) -> dict[str, Any]:
-        witnesses = [self._explain_one(record, a, left_out) for a, left_out in zip(answers, left_outs)]
+                 left_outs: list[dict[str, str]], approximation: float,
+                 windows: list[dict[str, tuple[float, float]]]) -> dict[str, Any]:
+        witnesses = [self._explain_one(record, a, left_out, w) for a, left_out, w in zip(answers, left_outs, windows)]
         if len(witnesses) == 1:
             out = witnesses[0]
         else:
@@ -175,7 +201,8 @@ class QueryMethod(Method):
         return out
 
     @staticmethod
-    def _explain_one(record: dict[str, object], answer: dict[str, object], left_out: dict[str, str]) -> dict[str, Any]:
+    def _explain_one(record: dict[str, object], answer: dict[str, object], left_out: dict[str, str],
+                     windows: dict[str, tuple[float, float]]) -> dict[str, Any]:
         """One witness against one record (``record`` and ``answer`` in vocabulary form, None = unknown)."""
         agreed, disagreed, compared = [], [], []
         not_compared: dict[str, str] = {}
@@ -197,9 +224,13 @@ class QueryMethod(Method):
             elif key == "gender":
                 filters[key] = {"applied": True, "passed": record[key] == answer[key]}
             else:
-                diff = abs(float(record[key]) - float(answer[key]))  # type: ignore[arg-type]
-                filters[key] = {"applied": True, "passed": diff <= window + _HEIGHT_EPS, "difference": round(diff, 2),
-                                "window": window,
+                value = float(record[key])  # type: ignore[arg-type]
+                low, high = vocab.bounds(answer[key])  # type: ignore[misc]
+                diff = float(_distance(np.float64(value), low, high))
+                admit = windows[key]
+                filters[key] = {"applied": True, "passed": admit[0] - _HEIGHT_EPS <= value <= admit[1] + _HEIGHT_EPS,
+                                "difference": round(diff, 2), "window": window, "said": vocab.said_text(key, answer[key]),
+                                "admitted": [round(admit[0], 2), round(admit[1], 2)],
                                 "approximation": round(diff / (AGE_INTERVAL if key == "age" else HEIGHT_INTERVAL), 4)}
         return {
             "score": len(agreed) * share,

@@ -42,22 +42,47 @@ def encode_views(views: TrainingViews) -> np.ndarray:
 
 
 def encode_description(d: EncodedDescription, trusted: frozenset[str] | None = None) -> np.ndarray:
-    """One description as an information-system row; attributes outside ``trusted`` become unknown."""
+    """One description as an information-system row; attributes outside ``trusted`` become unknown.
+    A range stands by the band of its middle here; ``encode_alternatives`` gives every band it covers."""
+    return encode_alternatives(d, trusted, every_band=False)[0]
+
+
+# A range covering many bands on both age and height: at most this many rows are ranked for it.
+MAX_ALTERNATIVES = 64
+
+
+def encode_alternatives(d: EncodedDescription, trusted: frozenset[str] | None = None, *,
+                        every_band: bool = True) -> list[np.ndarray]:
+    """The information-system rows a description stands for: one per combination of the Table 3.3.2
+    bands its age and height ranges cover (an exact answer is one band), so a range that covers several
+    bands matches the rules of any of them."""
     x = np.full(len(ATTRIBUTE_KEYS), -1, dtype=np.int64)
     if d.gender >= 0:
         x[0] = d.gender
-    if d.age >= 0:
-        x[1] = vocab.age_band(d.age)
-    if np.isfinite(d.height):
-        x[2] = vocab.height_band(d.height)
     for j in range(len(FACIAL_KEYS)):
         if d.codes[j] > 0:
             x[3 + j] = int(d.codes[j])
+    options: list[list[int]] = []
+    for i, key in ((1, "age"), (2, "height_cm")):
+        said = d.bounds(key)
+        if said is None or (trusted is not None and key not in trusted):
+            options.append([-1])
+        elif every_band:
+            options.append(vocab.bands_of_range(key, *said))
+        else:
+            middle = (said[0] + said[1]) / 2
+            options.append([vocab.age_band(middle) if key == "age" else vocab.height_band(middle)])
     if trusted is not None:
         for i, key in enumerate(ATTRIBUTE_KEYS):
             if key not in trusted:
                 x[i] = -1
-    return x
+    rows = []
+    for age in options[0]:
+        for height in options[1]:
+            row = x.copy()
+            row[1], row[2] = age, height
+            rows.append(row)
+    return rows[:MAX_ALTERNATIVES]
 
 
 def vote_shares(table: np.ndarray) -> np.ndarray:
@@ -128,13 +153,28 @@ class RoughSetMethod(Method):
         score = np.zeros(n_classes)
         predictions = []
         for d in descriptions:
-            x = encode_description(d, trusted_set)
-            pred = clf.rank(x)
-            predictions.append((x, pred))
-            order = np.searchsorted(classes, pred.classes)  # class index of each ranked position
-            rule_share += vote_shares(pred.votes).mean(axis=0) if pred.votes.size else 0.0
-            position[order] += np.arange(n_classes)
-            score[order] += pred.scores
+            # One row per band combination a range covers; each class keeps its best (a range matches
+            # any of its bands).
+            alternatives = []
+            share_d = np.full(n_classes, -np.inf)
+            position_d = np.full(n_classes, np.inf)
+            score_d = np.full(n_classes, -np.inf)
+            for x in encode_alternatives(d, trusted_set):
+                pred = clf.rank(x)
+                alternatives.append((x, pred))
+                order = np.searchsorted(classes, pred.classes)  # class index of each ranked position
+                share = vote_shares(pred.votes).mean(axis=0) if pred.votes.size else np.zeros(n_classes)
+                share_d = np.maximum(share_d, share)
+                at = np.empty(n_classes)
+                at[order] = np.arange(n_classes)
+                position_d = np.minimum(position_d, at)
+                scored = np.empty(n_classes)
+                scored[order] = pred.scores
+                score_d = np.maximum(score_d, scored)
+            predictions.append((d, alternatives))
+            rule_share += share_d
+            position += position_d
+            score += score_d
         w = len(descriptions)
         rule_share /= w
         position /= w
@@ -149,21 +189,27 @@ class RoughSetMethod(Method):
             "not_rankable": int(n - np.count_nonzero(rows >= 0)),
             "libraries": len(clf.reducts_),
             "reducts": [[clf.attribute_names_[a] for a in r] for r in clf.reducts_],
-            "fired_rules": [int(sum(len(f) for f in pred.fired)) for _x, pred in predictions],
-            "score_basis": [pred.score_basis for _x, pred in predictions],
-            "majority": [None if pred.majority is None else int(rows[np.searchsorted(classes, pred.majority)])
-                         for _x, pred in predictions],
+            "fired_rules": [int(sum(len(f) for _x, pred in alts for f in pred.fired)) for _d, alts in predictions],
+            "score_basis": [alts[0][1].score_basis for _d, alts in predictions],
+            "majority": [None if alts[0][1].majority is None
+                         else int(rows[np.searchsorted(classes, alts[0][1].majority)]) for _d, alts in predictions],
+            "band_alternatives": [len(alts) for _d, alts in predictions],
         }
         return Ranking(self.name, rows[chosen].astype(np.int64), score[chosen], explanations, stats, rows[present])
 
     def _explain(self, c: int, label: Any, predictions, fused_share: float) -> dict[str, Any]:
         clf = self._classifier
         witnesses = []
-        for x, pred in predictions:
+        for d, alternatives in predictions:
+            # The band combination under which this person ranked best (a range: any band it covers).
+            x, pred = min(alternatives, key=lambda a: int(np.flatnonzero(a[1].classes == label)[0]))
             ranked_at = int(np.flatnonzero(pred.classes == label)[0])
             rules = clf.explain(pred, label)  # type: ignore[union-attr]
             tested: dict[str, int] = {}
             for rule in rules:
+                # The rule fired on the WITNESS's answers: quote them as said, never the record's values.
+                rule["said"] = {a: vocab.said_text(a, d.answer(a)) for a in rule["conditions"]}
+                rule["text"] = " and ".join(f"{vocab.BY_KEY[a].label}: {rule['said'][a]}" for a in rule["conditions"])
                 for attribute in rule["conditions"]:
                     tested[attribute] = tested.get(attribute, 0) + 1
             witnesses.append({
@@ -173,6 +219,7 @@ class RoughSetMethod(Method):
                 "rules_voting": len(rules),
                 "rules": rules[:MAX_RULES_SHOWN],
                 "agreed": sorted(tested),
+                "said": {a: vocab.said_text(a, d.answer(a)) for a in sorted(tested)},
                 "contributions": {a: round(k / len(rules), 4) for a, k in sorted(tested.items())},
                 "not_compared": {key: "unknown or not trusted" for key, v in zip(ATTRIBUTE_KEYS, x) if v < 0},
             })

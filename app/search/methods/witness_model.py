@@ -65,7 +65,9 @@ def _index_size(key: str) -> int:
     return CATEGORICAL_SIZES[CATEGORICAL_KEYS.index(key)] + 1
 
 
-Answer = tuple[int | float, int, int]  # (answer code or value, condition index, confidence code)
+# (answer code or value, condition index, confidence code); an age or height said as a range has the
+# value (low, high): its likelihood is the probability of an answer within the range (``_Interval``).
+Answer = tuple[int | float | tuple[float, float], int, int]
 
 
 def _cond_index(condition):
@@ -371,7 +373,19 @@ class _Interval:
     def _one(self, answer: Answer, t, b, shift):
         value, c, s = answer
         var = self.within[c, b] * self.factor2[c, s]
-        z = value - (t + self.mu[c, b] + shift)
+        return self._log_answer(value, c, t + self.mu[c, b] + shift, var)
+
+    def _log_answer(self, value, c: int, mean, var):  # noqa: ANN001
+        """log of the answer's density (an exact value) or probability mass per unit (a range: the
+        chance that the witness's answer lay within it, the answers being whole years or centimetres,
+        so the range [a, b] is [a - 0.5, b + 0.5], divided by its width so a range and an exact answer
+        weigh alike; the outlier part is uniform over the attribute's span)."""
+        if isinstance(value, tuple):
+            low, high = value[0] - 0.5, value[1] + 0.5
+            sd = np.sqrt(var)
+            mass = _normal_cdf((high - mean) / sd) - _normal_cdf((low - mean) / sd)
+            return np.log(np.maximum((1 - self.eps[c]) * mass / (high - low) + self.eps[c] / self.span, 1e-300))
+        z = value - mean
         return np.log((1 - self.eps[c]) * np.exp(-0.5 * z * z / var) / np.sqrt(2 * math.pi * var)
                       + self.eps[c] / self.span)
 
@@ -383,9 +397,7 @@ class _Interval:
         if len(answers) == 1:  # closed form: one Gaussian of variance noise + offset
             value, c, s = answers[0]
             var = self.within[c, b] * self.factor2[c, s] + var_p
-            z = value - (t + self.mu[c, b] + delta)
-            return np.log((1 - self.eps[c]) * np.exp(-0.5 * z * z / var) / np.sqrt(2 * math.pi * var)
-                          + self.eps[c] / self.span)
+            return self._log_answer(value, c, t + self.mu[c, b] + delta, var)
         terms = []
         for x, w in zip(_GH_NODES, _GH_WEIGHTS):  # E over delta ~ N(delta, var_p): Gauss-Hermite
             shift = delta + np.sqrt(2 * np.asarray(var_p)) * x
@@ -605,10 +617,9 @@ class WitnessModel(Method):
             c = _cond_index(d.condition) if self.use_condition else 0
             for key in ATTRIBUTE_KEYS:
                 s = int(d.confidence[ATTRIBUTE_KEYS.index(key)]) if self.use_confidence else 0
-                if key == "age" and d.age >= 0:
-                    out[key].append((float(d.age), c, s))
-                elif key == "height_cm" and np.isfinite(d.height):
-                    out[key].append((float(d.height), c, s))
+                if key in ("age", "height_cm") and d.known(key):
+                    low, high = d.bounds(key)  # type: ignore[misc]
+                    out[key].append(((low, high) if d.is_range(key) else low, c, s))
                 elif key in CATEGORICAL_KEYS:
                     code = d.categorical_code(CATEGORICAL_KEYS.index(key))
                     if code > 0:
@@ -763,14 +774,15 @@ class WitnessModel(Method):
         agreements: list[list[bool | None]] = []
         ratios: list[np.ndarray] = []
         for key, given in answers.items():
-            shown = [GENDER_LABELS[int(a) - 1] if key == "gender" else (int(a) if key != "height_cm" else a)
-                     for a, _c, _s in given]
+            shown = [GENDER_LABELS[int(a) - 1] if key == "gender" else _shown(key, a) for a, _c, _s in given]
             confidence = (CONFIDENCE_LABELS[given[0][2]] if len(given) == 1
                           else [CONFIDENCE_LABELS[s] for _a, _c, s in given])
             values = columns[key]
-            if key in ("age", "height_cm"):  # within the thesis's +-5 year / +-5 cm window
-                numbers = [float(a) for a in shown]  # within every answer's window: inside all of them
-                low, high = max(numbers) - 5.0 - 1e-3, min(numbers) + 5.0 + 1e-3
+            if key in ("age", "height_cm"):  # within the thesis's +-5 year / +-5 cm window, or the range
+                low, high = -math.inf, math.inf  # within every answer's window: inside all of them
+                for a, _c, _s in given:
+                    a_low, a_high = a if isinstance(a, tuple) else (a - 5.0, a + 5.0)
+                    low, high = max(low, a_low - 1e-3), min(high, a_high + 1e-3)
                 agrees = [None if v is None else low <= v <= high for v in values]
             elif len(shown) == 1:
                 only = shown[0]
@@ -806,12 +818,30 @@ class WitnessModel(Method):
         return out
 
 
+def _shown(key: str, value) -> Any:  # noqa: ANN001
+    """An age or height answer as said: a range as {"from", "to"}, an exact age as an int."""
+    if isinstance(value, tuple):
+        low, high = (int(v) if float(v).is_integer() else v for v in value)
+        return {"from": low, "to": high}
+    return int(value) if key == "age" else value
+
+
+def _normal_cdf(z):  # noqa: ANN001
+    from scipy.special import ndtr
+
+    return ndtr(z)
+
+
 def _only(d: EncodedDescription, trusted: frozenset[str]) -> EncodedDescription:
     """The description with every answer outside ``trusted`` set to unknown."""
     codes = d.codes.copy()
     for j, key in enumerate(vocab.FACIAL_KEYS):
         if key not in trusted:
             codes[j] = 0
-    return EncodedDescription(d.gender if "gender" in trusted else -1, d.age if "age" in trusted else -1,
-                              d.height if "height_cm" in trusted else float("nan"), codes, d.confidence,
-                              d.condition)
+    nan = float("nan")
+    age, height = "age" in trusted, "height_cm" in trusted
+    return EncodedDescription(d.gender if "gender" in trusted else -1, d.age if age else -1,
+                              d.height if height else nan, codes, d.confidence, d.condition,
+                              d.age_low if age else nan, d.age_high if age else nan,
+                              d.height_low if height else nan, d.height_high if height else nan,
+                              {k: v for k, v in d.ranges.items() if k in trusted})
