@@ -33,8 +33,16 @@ def parse_csv(
     optional: Sequence[str] = (),
     max_bytes: int,
     max_rows: int,
-) -> list[tuple[int, dict[str, str]]]:
-    """Bytes -> [(line number, {column: cell})]. Raises CsvRejected/PayloadTooLarge with an actionable message."""
+    problems: list[dict[str, Any]] | None = None,
+) -> list[tuple[int, dict[str, str] | None]]:
+    """Bytes -> [(line number, {column: cell})]. Raises CsvRejected/PayloadTooLarge with an actionable message.
+
+    ``problems``: a list the caller checks the cells with; the rows' own problems (too few or too many
+    cells, control characters, broken quoting) are added to it instead of refusing the file here, so one
+    short row does not hide the other rows' errors (the caller refuses the file with all of them). A row
+    with the wrong number of cells is then (line, None)."""
+    collect = problems is not None
+    problems = problems if problems is not None else []
     if len(body) > max_bytes:
         raise PayloadTooLarge(f"CSV file is {len(body):,} bytes; the limit is {max_bytes:,} bytes. Split it.")
     if not body.strip():
@@ -54,22 +62,22 @@ def parse_csv(
         raise CsvRejected(f"The header line is not valid CSV: {error}",
                           [{"row": 0, "line": 1, "column": None, "value": "", "message": str(error)}]) from None
     allowed = list(required) + list(optional)
-    problems: list[dict[str, Any]] = []
+    header_problems: list[dict[str, Any]] = []
     missing = [c for c in required if c not in header]
     unknown = [c for c in header if c not in allowed]
     duplicated = sorted({c for c in header if header.count(c) > 1})
     for column in missing:
-        problems.append({"row": 0, "line": 1, "column": column, "value": None,
+        header_problems.append({"row": 0, "line": 1, "column": column, "value": None,
                          "message": f"required column {column!r} is missing"})
     for column in unknown:
-        problems.append({"row": 0, "line": 1, "column": column, "value": column,
+        header_problems.append({"row": 0, "line": 1, "column": column, "value": column,
                          "message": f"unknown column {column!r}; allowed columns: {', '.join(allowed)}"})
     for column in duplicated:
-        problems.append({"row": 0, "line": 1, "column": column, "value": column,
+        header_problems.append({"row": 0, "line": 1, "column": column, "value": column,
                          "message": f"column {column!r} appears more than once"})
-    if problems:
-        raise CsvRejected("The header does not match; expected columns: " + ",".join(allowed), problems)
-    rows: list[tuple[int, dict[str, str]]] = []
+    if header_problems:
+        raise CsvRejected("The header does not match; expected columns: " + ",".join(allowed), header_problems)
+    rows: list[tuple[int, dict[str, str] | None]] = []
     try:
         for record in reader:
             line = reader.line_num
@@ -80,7 +88,7 @@ def parse_csv(
             if len(record) != len(header):
                 problems.append({"row": len(rows) + 1, "line": line, "column": None, "value": None,
                                  "message": f"has {len(record)} cells, the header has {len(header)}"})
-                rows.append((line, {}))
+                rows.append((line, None))
                 continue
             cells = {h: cell.strip() for h, cell in zip(header, record, strict=True)}
             for column, cell in cells.items():
@@ -92,7 +100,7 @@ def parse_csv(
     except csv.Error as error:
         problems.append({"row": len(rows) + 1, "line": reader.line_num, "column": None, "value": None,
                          "message": f"not valid CSV: {error}"})
-    if problems:
+    if problems and not collect:
         raise CsvRejected(f"{len(problems)} row(s) of the CSV file are malformed; nothing was imported.",
                           problems)
     if not rows:

@@ -163,3 +163,13 @@ def photo(session: Session, person_id: int, photo_id: int) -> PersonPhoto | None
 
 def count_active(session: Session) -> int:
     return session.scalar(select(func.count(Person.id)).where(Person.deleted_at.is_(None))) or 0
+
+
+def external_ids(session: Session, person_ids: Sequence[int]) -> list[tuple[int, str]]:
+    """(id, external_id) of the active records among ``person_ids``, in id order."""
+    if not person_ids:
+        return []
+    rows = session.execute(select(Person.id, Person.external_id).where(Person.id.in_(list(person_ids)),
+                                                                       Person.deleted_at.is_(None))
+                           .order_by(Person.id)).all()
+    return [(int(r[0]), str(r[1])) for r in rows]

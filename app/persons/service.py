@@ -173,12 +173,14 @@ def validate_row(line: int, row_number: int, row: dict[str, str], columns: Itera
 def import_csv(session: Session, body: bytes, actor: Actor) -> int:
     """All-or-nothing: any bad row refuses the whole file and lists every problem."""
     settings = get_settings()
+    errors: list[dict[str, Any]] = []  # the rows' own problems first (a short row), then every cell's
     rows = parse_csv(body, required=vocab.CSV_COLUMNS, max_bytes=settings.max_csv_bytes,
-                     max_rows=settings.max_csv_rows)
-    errors: list[dict[str, Any]] = []
+                     max_rows=settings.max_csv_rows, problems=errors)
     clean: list[dict[str, Any]] = []
     seen: dict[str, int] = {}
     for number, (line, row) in enumerate(rows, start=1):
+        if row is None:  # wrong number of cells: reported, its cells cannot be told apart
+            continue
         values, row_errors = validate_row(line, number, row, vocab.CSV_COLUMNS, REQUIRED_ON_RECORD)
         external_id = values.get("external_id", "")
         if not re.fullmatch(EXTERNAL_ID_PATTERN, external_id or ""):

@@ -6,12 +6,13 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-from sqlalchemy import Row, func, select
+from sqlalchemy import Row, func, select, text
 from sqlalchemy.orm import Session
 
 from app import vocabulary as vocab
 from app.audit import repository as audit
 from app.audit.chain import Actor
+from app.cases.models import Case
 from app.persons.models import Person
 from app.search.gallery import FACIAL_KEYS
 from app.search.models import ModelVersion, SearchRun
@@ -100,3 +101,31 @@ def case_runs(session: Session, case_id: int) -> list[SearchRun]:
     """The searches run for a case, newest first."""
     return list(session.scalars(select(SearchRun).where(SearchRun.case_id == case_id)
                                 .order_by(SearchRun.id.desc())))
+
+
+def run(session: Session, search_id: int) -> SearchRun | None:
+    return session.get(SearchRun, search_id)
+
+
+def person_runs(session: Session, person_id: int, *, created_by_id: int | None = None,
+                limit: int = 200) -> list[SearchRun]:
+    """The searches whose results held person ``person_id``, newest first (only those run by user
+    ``created_by_id`` when given, or of cases that user opened)."""
+    bind = session.get_bind()
+    if bind.dialect.name == "postgresql":
+        held = SearchRun.results.contains([{"person_id": person_id}])
+    else:
+        held = text("EXISTS (SELECT 1 FROM json_each(search_runs.results) "
+                    "WHERE json_extract(json_each.value, '$.person_id') = :person_id)").bindparams(person_id=person_id)
+    stmt = select(SearchRun).where(held)
+    if created_by_id is not None:
+        stmt = stmt.outerjoin(Case, Case.id == SearchRun.case_id).where(
+            (SearchRun.created_by_id == created_by_id) | (Case.created_by_id == created_by_id))
+    return list(session.scalars(stmt.order_by(SearchRun.id.desc()).limit(limit)))
+
+
+def cases_of(session: Session, case_ids: Iterable[int]) -> dict[int, Case]:
+    ids = sorted(set(case_ids))
+    if not ids:
+        return {}
+    return {c.id: c for c in session.scalars(select(Case).where(Case.id.in_(ids)))}

@@ -12,6 +12,7 @@ from app.db import ReadSessionDep, SessionDep
 from app.errors import ErrorBody, responses
 from app.search import service
 from app.search.schemas import (
+    AppearancesOut,
     CaseSearchIn,
     LineupIn,
     LineupOut,
@@ -19,6 +20,7 @@ from app.search.schemas import (
     SearchMethodOut,
     SearchOut,
     SearchRunOut,
+    StoredSearchOut,
 )
 
 router = APIRouter(prefix="/api", tags=["search"])
@@ -79,3 +81,32 @@ def case_searches(case_id: PathId, reader: ReadSessionDep, principal: Officer) -
 def lineup(body: LineupIn, session: SessionDep, reader: ReadSessionDep, principal: Officer) -> LineupOut:
     """Fillers for a fair line-up: persons who fit the witness's description but are not the suspect."""
     return service.lineup(session, reader, principal, body)
+
+
+@router.get("/searches/{search_id}", response_model=StoredSearchOut, operation_id="get_search",
+            responses=responses(404))
+def get_search(search_id: PathId, session: SessionDep, reader: ReadSessionDep, principal: Officer) -> StoredSearchOut:
+    """A past search reopened (e.g. from its case): what was asked and its possible matches, the records
+    as they are now. Audited once ("search.view"); its photos' URLs need no audit event of their own."""
+    return StoredSearchOut(**service.stored_search(session, reader, search_id, principal))
+
+
+@router.get("/searches/{search_id}/photos/{person_id}/{photo_id}", operation_id="get_search_photo",
+            response_class=Response, responses={200: {"content": {"image/jpeg": {}, "image/png": {}, "image/webp": {}}},
+                                                **responses(404)})
+def get_search_photo(search_id: PathId, person_id: PathId, photo_id: PathId, reader: ReadSessionDep,
+                     principal: Officer) -> Response:
+    """A thumbnail of a possible match of that search: covered by the search's own audit event, which
+    names every person it showed (one results page, one event)."""
+    photo = service.search_photo(reader, search_id, person_id, photo_id, principal)
+    return Response(photo.data, media_type=photo.content_type,
+                    headers={"Cache-Control": "private, no-store", "X-Content-Type-Options": "nosniff"})
+
+
+@router.get("/persons/{person_id}/appearances", response_model=AppearancesOut, operation_id="person_appearances",
+            responses=responses(404))
+def person_appearances(person_id: PathId, session: SessionDep, reader: ReadSessionDep,
+                       principal: Officer) -> AppearancesOut:
+    """The searches a record was a possible match in and their cases, as the caller's role allows
+    (officers: their own). Audited ("person.appearances")."""
+    return AppearancesOut(**service.appearances(session, reader, person_id, principal))

@@ -94,11 +94,38 @@ class CaseSearchIn(InputModel):
             k: None for k, v in value.items() if v is None}
 
 
+Verdict = Literal["agrees", "disagrees", "not_compared"]
+
+
+class GridRow(BaseModel):
+    """One attribute of a result: the answers as said beside the record's value."""
+
+    key: str
+    label: str
+    said: list[Any] = Field(description="each witness's answer exactly as given (a range as {from, to}; null: none)")
+    said_text: str = Field(description="the answers quoted as said, e.g. '31-35 years' (witnesses joined by '; ')")
+    record: Any = Field(description="the record's value (null: unknown)")
+    record_text: str
+    verdict: Verdict = Field(description="agrees: every compared answer agrees; disagrees: one does not; "
+                                         "not_compared: no answer, record unknown or not trusted")
+    verdicts: list[Verdict] = Field(description="per witness")
+
+
 class SearchResult(BaseModel):
     rank: int
     score: float
+    relative_score: float = Field(description="score / the top result's score (1 for the top)")
+    tie_group: int = Field(description="results with the same score share it; 1 = tied with the top")
+    tied: bool = Field(description="another result has the same score")
     person: PersonOut
+    grid: list[GridRow]
     explanation: dict[str, Any]
+
+
+class UnrankedOut(BaseModel):
+    person_id: int
+    external_id: str
+    reason: str
 
 
 class ModelOut(BaseModel):
@@ -120,6 +147,12 @@ class SearchOut(BaseModel):
     model_version: str = ""
     model: ModelOut | None = None
     witnesses: int = 1
+    top_ties: int = Field(default=0, description="how many results share the top score")
+    carrying_weight: int = Field(default=0, description="how many results carry real weight (weight_rule)")
+    weight_rule: str = ""
+    unranked: list[UnrankedOut] = Field(default=[], description="persons the method cannot rank at all "
+                                        "(at most limit of them), with why")
+    unranked_total: int = 0
 
 
 class SearchMethodOut(BaseModel):
@@ -127,6 +160,9 @@ class SearchMethodOut(BaseModel):
 
     name: str
     description: str
+    label: str = Field(default="", description="the method's name in words")
+    how_it_works: str = Field(default="", description="a few plain sentences on how it ranks")
+    score_meaning: str = Field(default="", description="what its score means")
     learned: bool = False
     state: Literal["ready", "training"] = Field(
         default="ready", description="ready: a model of the current data answers searches; training: not yet "
@@ -173,3 +209,60 @@ class LineupOut(BaseModel):
     suspect: PersonOut
     fillers: list[PersonOut]
     rule: str
+
+
+class StoredResult(BaseModel):
+    rank: int
+    score: float
+    relative_score: float
+    tie_group: int
+    tied: bool
+    person_id: int
+    external_id: str
+    person: PersonOut | None = Field(description="the record as it is now; null when deleted since")
+    changed_since: bool = Field(description="the record changed after the search (its version moved)")
+    grid: list[GridRow] = Field(description="the answers searched with beside the record as it is now")
+
+
+class StoredSearchOut(BaseModel):
+    """A past search reopened: what was asked, by whom, and its possible matches."""
+
+    id: int
+    method: str
+    label: str = Field(description="the method's name in words")
+    case_id: int | None
+    statement_ids: list[int]
+    request: dict[str, Any]
+    created_by: str
+    created_at: datetime
+    model_version: str
+    disclaimer: str
+    results: list[StoredResult]
+    top_ties: int
+    carrying_weight: int
+    weight_rule: str
+
+
+class AppearanceSearch(BaseModel):
+    search_id: int
+    case_id: int | None
+    case_reference: str | None
+    method: str
+    rank: int
+    score: float
+    created_by: str
+    created_at: datetime
+
+
+class AppearanceCase(BaseModel):
+    case_id: int
+    reference: str
+    title: str
+
+
+class AppearancesOut(BaseModel):
+    """Where a record appeared: the searches it was a possible match in, and their cases."""
+
+    searches: list[AppearanceSearch]
+    cases: list[AppearanceCase]
+    limited: bool = Field(description="true: only the caller's own searches and cases are shown (officer)")

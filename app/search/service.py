@@ -37,7 +37,7 @@ from app.db import get_read_sessionmaker
 from app.errors import InvalidInput, ModelTraining, NotFound
 from app.persons import repository as persons
 from app.persons.service import out_fields, to_out
-from app.search import repository
+from app.search import readable, repository
 from app.search.gallery import FACIAL_KEYS, GENDER_CODES, Gallery, TrainingViews, encode_description
 from app.search.methods import METHODS, Method, Ranking, create_method, lineup_fillers
 from app.search.schemas import CaseSearchIn, LineupIn, LineupOut, SearchIn, SearchRunOut
@@ -426,7 +426,9 @@ class SearchEngine:
         out = []
         for name, factory in METHODS.items():
             learned = bool(getattr(factory, "learned", False))
-            entry: dict[str, Any] = {"name": name, "description": factory.description, "learned": learned}
+            entry: dict[str, Any] = {"name": name, "description": factory.description, "learned": learned,
+                                     "label": factory.label, "how_it_works": factory.how_it_works,
+                                     "score_meaning": factory.score_meaning}
             with self._state_lock:
                 model, state = self._models.get(name), replace(self._trainings[name])
             if not learned:  # (nothing to train: built in the search that needs it)
@@ -665,6 +667,14 @@ def _run_and_store(session: Session, reader: Session, principal: Principal, *, m
                for rank, (pid, score, explanation) in enumerate(zip(person_ids, ranking.scores,
                                                                     ranking.explanations, strict=True), start=1)
                if pid in shown]
+    summary = readable.annotate(results)
+    results = [{"rank": r["rank"], "score": r["score"], "relative_score": r["relative_score"],
+                "tie_group": r["tie_group"], "tied": r["tied"], "person": r["person"],
+                "grid": readable.grid(descriptions, r["person"], trusted), "explanation": r["explanation"]}
+               for r in results]
+    unranked_ids, reason = outcome.model.method.unrankable(outcome.gallery)
+    unranked = [{"person_id": pid, "external_id": external_id, "reason": reason}
+                for pid, external_id in persons.external_ids(reader, unranked_ids[:limit].tolist())]
     # Every read is done: end the read snapshot before queueing for the write turn, so no search holds
     # an old snapshot while it waits (a SQLite checkpoint waits for those, docs/findings.md B11).
     repository.end_snapshot(reader)
@@ -674,15 +684,19 @@ def _run_and_store(session: Session, reader: Session, principal: Principal, *, m
     search_id = repository.insert_run_committed(session, {
         "case_id": case_id, "statement_ids": statement_ids, "method": method, "request": request,
         "results": [{"rank": r["rank"], "person_id": r["person"]["id"], "external_id": r["person"]["external_id"],
-                     "score": r["score"]} for r in results],
+                     "score": r["score"], "version": r["person"]["version"]} for r in results],
         "model_version": outcome.model.version, "created_by_id": principal.user.id,
         "created_by": principal.user.username, "created_at": utcnow()},
         principal.actor,
         detail={"method": method, "descriptions": descriptions, "case_id": case_id, "statement_ids": statement_ids,
                 "trusted": trusted, "threshold": threshold, "returned": [r["person"]["id"] for r in results]})
+    for result in results:  # thumbnails fetched for this answer are covered by its "search.run" event
+        for photo in result["person"]["photos"]:
+            photo["url"] = f"/api/searches/{search_id}/photos/{result['person']['id']}/{photo['id']}"
     answer = {"method": method, "disclaimer": DISCLAIMER, "search_id": search_id, "results": results,
               "stats": _json(ranking.stats), "model_version": outcome.model.version,
-              "model": outcome.model.described(outcome.current), "witnesses": len(descriptions)}
+              "model": outcome.model.described(outcome.current), "witnesses": len(descriptions), **summary,
+              "unranked": unranked, "unranked_total": int(len(unranked_ids))}
     return answer_json(answer)
 
 
@@ -715,3 +729,87 @@ def lineup(session: Session, reader: Session, principal: Principal, body: Lineup
            detail={"fillers": ids, "method": body.method})
     return LineupOut(suspect=to_out(*people[body.suspect_person_id]), fillers=[to_out(*people[i]) for i in ids],
                      rule=(lineup_module.__doc__ or "").strip())
+
+
+def visible_run(reader: Session, search_id: int, principal: Principal) -> Any:
+    """A stored search the caller may see: of a case they may see, or, without a case, their own (any
+    search for an analyst or admin); 404 otherwise (without saying whose it is)."""
+    run_row = repository.run(reader, search_id)
+    if run_row is None:
+        raise NotFound(f"no search {search_id}")
+    if run_row.case_id is not None:
+        try:
+            cases.get_case(reader, run_row.case_id, principal)
+        except NotFound:
+            raise NotFound(f"no search {search_id}") from None
+    elif principal.role == "officer" and run_row.created_by_id != principal.user.id:
+        raise NotFound(f"no search {search_id}")
+    return run_row
+
+
+def stored_search(session: Session, reader: Session, search_id: int, principal: Principal) -> dict[str, Any]:
+    """A past search reopened with its results, the records as they are now; one "search.view" event."""
+    run_row = visible_run(reader, search_id, principal)
+    stored = list(run_row.results or [])
+    shown = persons.shown(reader, [int(r["person_id"]) for r in stored])
+    descriptions = list((run_row.request or {}).get("descriptions") or [])
+    trusted = (run_row.request or {}).get("trusted")
+    results = [dict(r) for r in stored]
+    summary = readable.annotate(results)
+    out = []
+    for r in results:
+        entry = shown.get(int(r["person_id"]))
+        person = out_fields(*entry) if entry is not None and entry[0].deleted_at is None else None
+        if person is not None:
+            for photo in person["photos"]:
+                photo["url"] = f"/api/searches/{search_id}/photos/{person['id']}/{photo['id']}"
+        out.append({"rank": r["rank"], "score": r["score"], "relative_score": r["relative_score"],
+                    "tie_group": r["tie_group"], "tied": r["tied"], "person_id": r["person_id"],
+                    "external_id": r["external_id"], "person": person,
+                    "changed_since": person is None or ("version" in r and person["version"] != r["version"]),
+                    "grid": readable.grid(descriptions, person, trusted) if person is not None else []})
+    repository.end_snapshot(reader)
+    record(session, principal.actor, "search.view", object_type="search", object_id=search_id,
+           detail={"case_id": run_row.case_id, "shown": [r["person_id"] for r in out if r["person"]]})
+    factory = METHODS.get(run_row.method)
+    return {"id": run_row.id, "method": run_row.method, "label": getattr(factory, "label", run_row.method),
+            "case_id": run_row.case_id, "statement_ids": list(run_row.statement_ids or []),
+            "request": run_row.request or {}, "created_by": run_row.created_by, "created_at": run_row.created_at,
+            "model_version": run_row.model_version, "disclaimer": DISCLAIMER, "results": out, **summary}
+
+
+def search_photo(reader: Session, search_id: int, person_id: int, photo_id: int, principal: Principal) -> Any:
+    """A photo of a possible match of a search the caller may see. Not audited one by one: the search's
+    own event ("search.run", or "search.view" when reopened) names every person it showed (issue 19
+    item 8: one results page, one audit event)."""
+    run_row = visible_run(reader, search_id, principal)
+    if not any(int(r["person_id"]) == person_id for r in run_row.results or []):
+        raise NotFound(f"person {person_id} is not among the results of search {search_id}")
+    photo = persons.photo(reader, person_id, photo_id)
+    if photo is None:
+        raise NotFound(f"no photo {photo_id} on person {person_id}")
+    return photo
+
+
+def appearances(session: Session, reader: Session, person_id: int, principal: Principal) -> dict[str, Any]:
+    """The searches a record was a possible match in, and their cases: all of them for an analyst or
+    admin, an officer's own searches and cases only. Audited ("person.appearances")."""
+    if persons.get(reader, person_id) is None:
+        raise NotFound(f"no person record with id {person_id}")
+    limited = principal.role == "officer"
+    runs = repository.person_runs(reader, person_id, created_by_id=principal.user.id if limited else None)
+    case_rows = repository.cases_of(reader, [r.case_id for r in runs if r.case_id is not None])
+    searches = []
+    for run_row in runs:
+        hit = next(r for r in run_row.results if int(r["person_id"]) == person_id)
+        case = case_rows.get(run_row.case_id) if run_row.case_id is not None else None
+        searches.append({"search_id": run_row.id, "case_id": run_row.case_id,
+                         "case_reference": case.reference if case else None, "method": run_row.method,
+                         "rank": hit["rank"], "score": hit["score"], "created_by": run_row.created_by,
+                         "created_at": run_row.created_at})
+    repository.end_snapshot(reader)
+    record(session, principal.actor, "person.appearances", object_type="person", object_id=person_id,
+           detail={"searches": len(searches), "cases": sorted(case_rows)})
+    return {"searches": searches,
+            "cases": [{"case_id": c.id, "reference": c.reference, "title": c.title} for c in case_rows.values()],
+            "limited": limited}

@@ -53,11 +53,13 @@ def import_csv(session: Session, body: bytes, actor: Actor) -> int:
     """All-or-nothing. The rows are checked and built before the write transaction begins (the lookup of
     their persons begins it), so SQLite's write lock is held for the lookup and one bulk insert only."""
     settings = get_settings()
+    errors: list[dict[str, Any]] = []  # the rows' own problems first (a short row), then every cell's
     rows = parse_csv(body, required=VIEW_COLUMNS, optional=OPTIONAL_COLUMNS,
-                     max_bytes=settings.max_csv_bytes, max_rows=settings.max_csv_rows)
-    errors: list[dict[str, Any]] = []
+                     max_bytes=settings.max_csv_bytes, max_rows=settings.max_csv_rows, problems=errors)
     clean: list[tuple[int, int, dict[str, Any]]] = []
     for number, (line, row) in enumerate(rows, start=1):
+        if row is None:  # wrong number of cells: reported, its cells cannot be told apart
+            continue
         values, row_errors = validate_row(line, number, row, VIEW_COLUMNS, required=(), exact=False)
         condition = (row.get("condition") or "viewed").strip().lower()
         if condition not in CONDITIONS:

@@ -54,6 +54,11 @@ class Method:
     name: str = ""
     description: str = ""
     learned: bool = False
+    # For a person reading the results: the method's name in words, how it works in a few plain
+    # sentences, and what its score means.
+    label: str = ""
+    how_it_works: str = ""
+    score_meaning: str = ""
 
     def fit(self, gallery: Gallery, views: TrainingViews) -> None:
         """Learn from ``views`` (persons as rows of ``gallery``). Methods that do not learn ignore it."""
@@ -68,6 +73,10 @@ class Method:
 
     def info(self) -> dict[str, str]:
         return {"name": self.name, "description": self.description}
+
+    def unrankable(self, gallery: Gallery) -> tuple[np.ndarray, str]:
+        """Gallery ids of the persons this method cannot rank at all, and why (none by default)."""
+        return np.zeros(0, np.int64), ""
 
 
 def check_arguments(descriptions: Sequence[EncodedDescription], limit: int, trusted: Sequence[str] | None,

@@ -53,6 +53,13 @@ class QueryMethod(Method):
     description = ("Thesis section 3.3.3.3: filter by gender, age +-5 years and height +-5 cm, then match "
                    "score = agreeing / compared facial attributes (Hamming), ties by age/height closeness.")
     learned = False
+    label = "Description filter and match count"
+    how_it_works = ("Records whose gender, age and height fit what the witness said are kept: an exact age or "
+                    "height allows 5 years or 5 cm either way, a range given by the witness is used as said. "
+                    "The records kept are then ordered by how many of the face answers they share with the "
+                    "witness, and then by how close their age and height are.")
+    score_meaning = ("The share of the compared face answers that the record has too: 1 means every compared face "
+                     "answer agrees. Many records often share the same score; they are then equally good leads.")
 
     def __init__(self, *, use_confidence: bool = True, approximation_order: bool = True, name: str | None = None,
                  widen_ranges: bool = WIDEN_RANGES):

@@ -97,6 +97,13 @@ class RoughSetMethod(Method):
     description = ("Thesis section 3.3.3.4: rough-set reducts and rule libraries trained on the stored witness "
                    "views, persons ranked by rule votes (only persons with training views).")
     learned = True
+    label = "Rules learned from past witness descriptions"
+    how_it_works = ("From stored descriptions that witnesses gave of known persons, the system learns short rules "
+                    "such as \"a witness who says this eye shape and this age range described this person\". "
+                    "The rules that hold for this witness's answers vote for persons. Only persons with stored "
+                    "witness descriptions can be ranked; the others are listed as not ranked.")
+    score_meaning = ("The share of the matching rules that vote for this person, averaged over the rule sets; "
+                     "a person no rule votes for is ordered by partial matches.")
 
     def __init__(self, **classifier_options: Any):
         self.classifier_options = classifier_options
@@ -129,6 +136,11 @@ class RoughSetMethod(Method):
     def classifier(self) -> Any:
         """The fitted rough-set engine (``RoughSetClassifier``); None before ``fit`` or without training views."""
         return self._classifier
+
+    def unrankable(self, gallery: Gallery) -> tuple[np.ndarray, str]:
+        """Persons with no training view are no class of the rough-set model: it cannot rank them."""
+        return (np.setdiff1d(gallery.ids, self._class_ids),
+                "no stored witness descriptions of this person, so the learned rules cannot rank them")
 
     @property
     def report(self) -> dict[str, Any]:

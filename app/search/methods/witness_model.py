@@ -499,6 +499,15 @@ class WitnessModel(Method):
     description = ("Probabilistic witness model: witness confusion and age/height error models learned from "
                    "training views, per-person perception; score = posterior probability over the gallery.")
     learned = True
+    label = "How likely this record is to be the person described"
+    how_it_works = ("From stored descriptions that witnesses gave of known persons, the system learns how "
+                    "witnesses tend to describe: which face features they confuse, how far off they are on age "
+                    "and height, and how much being sure or unsure matters. For each record it weighs how "
+                    "likely this witness's answers would be if the record were the person seen, and spreads "
+                    "the chance over all records. Several witnesses are combined.")
+    score_meaning = ("The chance, under this model, that the record is the person described, among all records: "
+                     "the scores of all records add up to 1, so small numbers are normal when the database is "
+                     "large; compare a result with the top one.")
 
     def __init__(self, *, perception: Perception = "latent", use_confidence: bool = True,
                  use_condition: bool = True, name: str | None = None):
