@@ -12,6 +12,7 @@ import { DialoguePage } from "./dialogue/DialoguePage";
 import { SearchPage } from "./pages/SearchPage";
 import { SketchPage } from "./pages/SketchPage";
 import { RecordsPage } from "./pages/RecordsPage";
+import { RecordPage } from "./pages/RecordPage";
 import { ViewsPage } from "./pages/ViewsPage";
 import { AuditPage } from "./pages/AuditPage";
 import { AccountsPage } from "./pages/AccountsPage";
@@ -209,6 +210,7 @@ function Routes() {
   if ((params = match("/cases/:id/search", path))) return <SearchPage caseId={Number(params.id)} />;
   if ((params = match("/sketches/:id", path))) return <SketchPage sketchId={params.id} />;
   if (path === "/records") return <RecordsPage />;
+  if ((params = match("/records/:id", path))) return <RecordPage personId={Number(params.id)} />;
   if (path === "/views") return <ViewsPage />;
   if (path === "/audit") return <AuditPage />;
   if (path === "/accounts") return <AccountsPage />;

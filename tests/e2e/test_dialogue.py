@@ -221,8 +221,7 @@ def test_statement_by_keyboard_only(page: Page, server: Server, vocabulary: dict
     expect(page.locator("h2.question")).to_be_focused()
     tab_to(page, "I have read these answers back")
     page.keyboard.press("Space")
-    page.keyboard.press("Tab")
-    expect(page.get_by_role("button", name="Submit the statement")).to_be_focused()
+    tab_to(page, "Submit the statement")
     page.keyboard.press("Enter")
     expect(page.get_by_role("heading", name="Statement submitted")).to_be_visible()
 

@@ -1,11 +1,13 @@
-// The symbolic criminal database: browse and filter records; analysts create, edit, delete, import and export.
+// The symbolic criminal database: browse and filter records; analysts create, import and export. A
+// record's own page (RecordPage) is where it is read in full, edited, deleted and restored.
 import { type FormEvent, useState } from "react";
 import { call } from "../api";
 import type { PersonOut } from "../client/types.gen";
-import { addPersonPhoto, createPerson, deletePerson, importPersons, listPersons, personHistory, restorePerson, updatePerson } from "../client/sdk.gen";
+import { addPersonPhoto, createPerson, importPersons, listPersons, updatePerson } from "../client/sdk.gen";
 import { CsvImport } from "../CsvImport";
 import { useSession } from "../session";
-import { DataTable, ErrorMessage, FilterForm, FormButtons, formatDate, Loaded, Loading, Pager, PageTitle, ToggleButton, useAsync, useFilters } from "../ui";
+import { Link } from "../router";
+import { DataTable, ErrorMessage, FilterForm, FormButtons, formatDate, Loaded, Pager, PageTitle, ToggleButton, useAsync, useFilters } from "../ui";
 import { type Attribute, dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 
 const PAGE = 25;
@@ -20,7 +22,6 @@ export function RecordsPage() {
   const [sort, setSort] = useState("external_id");
   const [includeDeleted, setIncludeDeleted] = useState(false);
   const [panel, setPanel] = useState<"none" | "new" | "import">("none");
-  const [editing, setEditing] = useState<PersonOut | null>(null);
 
   const page = useAsync(() => {
     const query: Record<string, unknown> = { offset, limit: PAGE, sort, include_deleted: includeDeleted };
@@ -69,17 +70,6 @@ export function RecordsPage() {
           note="One record per row; an empty cell is an unknown value. A file with any bad row imports nothing."
           run={(csv) => call(importPersons({ body: csv }))}
           onImported={() => page.reload()}
-        />
-      ) : null}
-      {editing ? (
-        <RecordForm
-          title={`Edit record ${editing.external_id}`}
-          person={editing}
-          onCancel={() => setEditing(null)}
-          onSaved={() => {
-            setEditing(null);
-            page.reload();
-          }}
         />
       ) : null}
 
@@ -134,10 +124,10 @@ export function RecordsPage() {
               label="Records"
               caption={`Records, page ${Math.floor(offset / PAGE) + 1}`}
               className="records"
-              columns={["External id", ...attributes.map((a) => a.label), "Photos", "Changed", can("analyst") ? "Actions" : null]}
+              columns={["External id", ...attributes.map((a) => a.label), "Photo", "Changed"]}
             >
               {data.items.map((p) => (
-                <RecordRow key={p.id} person={p} attributes={attributes} onEdit={() => setEditing(p)} onChanged={page.reload} />
+                <RecordRow key={p.id} person={p} attributes={attributes} />
               ))}
             </DataTable>
             {data.items.length === 0 ? <p>No record matches these filters.</p> : null}
@@ -164,115 +154,33 @@ function ValueSelect({ attribute, empty, value, onChange }: { attribute: Attribu
   );
 }
 
-function RecordRow({ person, attributes, onEdit, onChanged }: { person: PersonOut; attributes: Attribute[]; onEdit: () => void; onChanged: () => void }) {
-  const { can } = useSession();
+/** One record's row: its id links to the record's page, where it is edited, deleted and explained. */
+function RecordRow({ person, attributes }: { person: PersonOut; attributes: Attribute[] }) {
   const { vocabulary } = useVocabulary();
-  const [error, setError] = useState<unknown>(null);
-  const [history, setHistory] = useState<boolean>(false);
   const deleted = !!person.deleted_at;
-  const remove = async () => {
-    const reason = window.prompt(`Why is record ${person.external_id} deleted? (kept in its history)`);
-    if (reason === null) return;
-    try {
-      await call(deletePerson({ path: { person_id: person.id }, query: { reason } }));
-      onChanged();
-    } catch (err) {
-      setError(err);
-    }
-  };
-  const restore = async () => {
-    try {
-      await call(restorePerson({ path: { person_id: person.id }, query: { reason: "restored from the console" } }));
-      onChanged();
-    } catch (err) {
-      setError(err);
-    }
-  };
   const record = person as unknown as Record<string, unknown>;
   return (
-    <>
-      <tr className={deleted ? "deleted" : ""}>
-        <th scope="row">
-          {person.external_id}
-          {deleted ? <span className="badge failed">deleted</span> : null}
-        </th>
-        {attributes.map((a) => (
-          <td key={a.key}>{valueLabel(vocabulary, a.key, record[a.key])}</td>
-        ))}
-        <td>
-          {person.photos?.length ? (
-            <img src={person.photos[0].url} alt={`Photo of ${person.external_id}`} width={40} height={52} className="thumb" />
-          ) : (
-            <span className="muted">none</span>
-          )}
-        </td>
-        <td>{formatDate(person.updated_at)}</td>
-        {can("analyst") ? (
-          <td className="row-actions">
-            {!deleted ? (
-              <button type="button" onClick={onEdit} aria-label={`Edit ${person.external_id}`}>
-                Edit
-              </button>
-            ) : null}
-            <button type="button" onClick={() => setHistory((h) => !h)} aria-expanded={history} aria-label={`History of ${person.external_id}`}>
-              History
-            </button>
-            {deleted ? (
-              <button type="button" onClick={restore} aria-label={`Restore ${person.external_id}`}>
-                Restore
-              </button>
-            ) : (
-              <button type="button" onClick={remove} aria-label={`Delete ${person.external_id}`}>
-                Delete
-              </button>
-            )}
-          </td>
-        ) : null}
-      </tr>
-      {error ? (
-        <tr>
-          <td colSpan={attributes.length + 4}>
-            <ErrorMessage error={error} />
-          </td>
-        </tr>
-      ) : null}
-      {history ? (
-        <tr>
-          <td colSpan={attributes.length + 4}>
-            <History personId={person.id} />
-          </td>
-        </tr>
-      ) : null}
-    </>
-  );
-}
-
-function History({ personId }: { personId: number }) {
-  const { vocabulary } = useVocabulary();
-  const versions = useAsync(() => call(personHistory({ path: { person_id: personId } })), [personId]);
-  if (versions.error) return <ErrorMessage error={versions.error} />;
-  if (!versions.data) return <Loading what="the history" />;
-  return (
-    <ol className="history">
-      {versions.data.map((v) => (
-        <li key={v.version}>
-          <strong>
-            Version {v.version}: {v.change}
-          </strong>{" "}
-          by {v.changed_by} on {formatDate(v.changed_at)}
-          {v.reason ? ` – ${v.reason}` : ""}
-          <div className="muted">
-            {dialogueAttributes(vocabulary)
-              .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, v.data[a.key])}`)
-              .join(" · ")}
-          </div>
-        </li>
+    <tr className={deleted ? "deleted" : ""}>
+      <th scope="row">
+        <Link href={`/records/${person.id}`}>{person.external_id}</Link>
+        {deleted ? <span className="badge failed">deleted</span> : null}
+      </th>
+      {attributes.map((a) => (
+        <td key={a.key}>{valueLabel(vocabulary, a.key, record[a.key])}</td>
       ))}
-    </ol>
+      <td>
+        {person.photos?.length ? (
+          <img src={person.photos[0].url} alt={`Photo of ${person.external_id}`} width={40} height={52} className="thumb" />
+        ) : (
+          <span className="muted">none</span>
+        )}
+      </td>
+      <td>{formatDate(person.updated_at)}</td>
+    </tr>
   );
 }
 
-function RecordForm({ title, person, onCancel, onSaved }: { title: string; person?: PersonOut; onCancel: () => void; onSaved: () => void }) {
+export function RecordForm({ title, person, onCancel, onSaved }: { title: string; person?: PersonOut; onCancel: () => void; onSaved: () => void }) {
   const { vocabulary } = useVocabulary();
   const attributes = dialogueAttributes(vocabulary);
   const start: Record<string, string> = {};

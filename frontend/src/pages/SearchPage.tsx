@@ -136,7 +136,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
               <select value={method} onChange={(e) => setMethod(e.target.value)} aria-describedby="method-help">
                 {(methods.data ?? []).map((m) => (
                   <option key={m.name} value={m.name}>
-                    {m.name}
+                    {methodWords(m).label}
                     {m.state === "training" ? " (training)" : ""}
                   </option>
                 ))}
@@ -157,9 +157,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
               Compare only the answers the witness was sure of (trusted attributes)
             </label>
           </div>
-          <p id="method-help" className="muted">
-            {methods.data?.find((m) => m.name === method)?.description}
-          </p>
+          <HowItWorks method={methods.data?.find((m) => m.name === method)} />
           <MethodState method={methods.data?.find((m) => m.name === method)} />
           <Refine vocabulary={vocabulary} attributes={attributes} statements={chosen} edits={edits} setEdits={setEdits} choices={(a) => choicesFor(vocabulary, pictures, a)} />
           {changed && chosen.length === 1 ? (
@@ -200,8 +198,38 @@ export function SearchPage({ caseId }: { caseId: number }) {
           current views is being trained. Search again in a moment for it.
         </p>
       ) : null}
-      {result ? <Results result={result} page={page} pageSize={pageSize} setPage={setPage} refined={refined} /> : null}
+      {result ? (
+        <Results
+          result={result}
+          page={page}
+          pageSize={pageSize}
+          setPage={setPage}
+          refined={refined}
+          methodLabel={methodWords(methods.data?.find((m) => m.name === result.method) ?? { name: result.method, description: "" }).label}
+        />
+      ) : null}
     </section>
+  );
+}
+
+/** A method in words (issue 19's `label`, `how_it_works`, `score_meaning`), its code name kept for experts. */
+export function methodWords(m: SearchMethodOut): { label: string; how: string; score: string } {
+  const w = m as SearchMethodOut & { label?: string; how_it_works?: string; score_meaning?: string };
+  return { label: w.label || m.name, how: w.how_it_works || m.description, score: w.score_meaning || "" };
+}
+
+function HowItWorks({ method }: { method: SearchMethodOut | undefined }) {
+  if (!method) return null;
+  const words = methodWords(method);
+  return (
+    <details className="how-it-works" id="method-help">
+      <summary>How “{words.label}” works</summary>
+      <p>{words.how}</p>
+      {words.score ? <p>{words.score}</p> : null}
+      <p className="muted">
+        Method name in the API: <code>{method.name}</code>
+      </p>
+    </details>
   );
 }
 
@@ -320,29 +348,91 @@ function SketchButton({ caseId, statement, description }: { caseId: number; stat
   );
 }
 
-function Results({ result, page, pageSize, setPage, refined }: {
+/** Issue 19's readable fields of a search answer (SearchOut), read defensively: older services lack them. */
+interface GridCell {
+  key: string;
+  label: string;
+  said_text: string;
+  record_text: string;
+  verdict: "agrees" | "disagrees" | "not_compared";
+}
+interface Readable {
+  relative_score?: number;
+  tie_group?: number;
+  tied?: boolean;
+  grid?: GridCell[];
+}
+interface ReadableOut {
+  top_ties?: number;
+  carrying_weight?: number;
+  weight_rule?: string;
+  unranked?: { person_id: number; external_id: string; reason: string }[];
+  unranked_total?: number;
+}
+
+/** How a result's score reads: against the top result's, and ties said as ties. */
+export function scoreWords(result: SearchResult & Readable, top: number, tiedWith: number): string {
+  const relative = result.relative_score ?? (top > 0 ? result.score / top : 0);
+  if (tiedWith > 1 && relative >= 0.9999) return result.rank === 1 ? `top score, tied ${tiedWith} ways` : `tied with the top (${tiedWith} share it)`;
+  if (relative >= 0.9999) return "top score";
+  const percent = relative * 100;
+  const text = percent >= 10 ? `${Math.round(percent)} %` : percent >= 1 ? `${percent.toFixed(1)} %` : "under 1 %";
+  return `${text} of the top score${tiedWith > 1 ? `, tied ${tiedWith} ways` : ""}`;
+}
+
+export function Results({ result, page, pageSize, setPage, refined, methodLabel }: {
   result: SearchOut;
   page: number;
   pageSize: number;
   setPage: (p: number) => void;
   refined: boolean;
+  methodLabel?: string;
 }) {
+  const [expert, setExpert] = useState(false);
+  const extra = result as SearchOut & ReadableOut;
   const total = result.results.length;
   const pages = Math.max(1, Math.ceil(total / pageSize));
   const shown = result.results.slice(page * pageSize, page * pageSize + pageSize);
+  const top = result.results[0]?.score ?? 0;
+  // Ties: the API's tie groups, else equal scores.
+  const groupOf = (r: SearchResult & Readable) => r.tie_group ?? r.score;
+  const sizes = new Map<number, number>();
+  for (const r of result.results as (SearchResult & Readable)[]) sizes.set(groupOf(r), (sizes.get(groupOf(r)) ?? 0) + 1);
+  const topTies = extra.top_ties ?? (result.results.length ? sizes.get(groupOf(result.results[0] as SearchResult & Readable)) ?? 1 : 0);
+  const weight = extra.carrying_weight;
   return (
     <section className="results" aria-labelledby="results-title">
       <h2 id="results-title">
-        {total} possible match{total === 1 ? "" : "es"} <span className="muted">({result.method}{refined ? ", with changed answers" : ""})</span>
+        {weight !== undefined ? (
+          <>
+            {weight} possible match{weight === 1 ? "" : "es"} carr{weight === 1 ? "ies" : "y"} real weight{" "}
+            <span className="muted">
+              (of {total} listed{refined ? ", with changed answers" : ""})
+            </span>
+          </>
+        ) : (
+          <>
+            {total} possible match{total === 1 ? "" : "es"} {refined ? <span className="muted">(with changed answers)</span> : null}
+          </>
+        )}
       </h2>
+      <p className="result-summary">
+        Ranked by <strong>{methodLabel ?? result.method}</strong>.{" "}
+        {extra.weight_rule ? <span>{extra.weight_rule}. </span> : null}
+        {topTies > 1 ? <strong>{topTies} records share the top score: the method cannot tell them apart. </strong> : null}
+      </p>
       <p className="disclaimer" role="note">
         {result.disclaimer || DEFAULT_DISCLAIMER}
       </p>
-      <Stats stats={result.stats} />
+      <label className="check expert">
+        <input type="checkbox" checked={expert} onChange={(e) => setExpert(e.target.checked)} />
+        Show the method's internals (for experts)
+      </label>
+      {expert ? <Stats stats={result.stats} /> : null}
       {total === 0 ? <p>No possible match. Change an answer and search again, or draw a sketch of the description.</p> : null}
       <ol className="matches" start={page * pageSize + 1}>
         {shown.map((r) => (
-          <MatchCard key={`${r.rank}-${r.person.id}`} result={r} />
+          <MatchCard key={`${r.rank}-${r.person?.id}`} result={r} top={top} tiedWith={sizes.get(groupOf(r as SearchResult & Readable)) ?? 1} expert={expert} />
         ))}
       </ol>
       {pages > 1 ? (
@@ -357,6 +447,21 @@ function Results({ result, page, pageSize, setPage, refined }: {
             Next {pageSize}
           </button>
         </nav>
+      ) : null}
+      {extra.unranked && extra.unranked.length ? (
+        <details className="unranked">
+          <summary>
+            {extra.unranked_total ?? extra.unranked.length} record{(extra.unranked_total ?? extra.unranked.length) === 1 ? "" : "s"} this method cannot rank
+          </summary>
+          <ul>
+            {extra.unranked.map((u) => (
+              <li key={u.person_id}>
+                <Link href={`/records/${u.person_id}`}>{u.external_id}</Link> <span className="muted">– {u.reason}</span>
+              </li>
+            ))}
+          </ul>
+          {(extra.unranked_total ?? 0) > extra.unranked.length ? <p className="muted">and {(extra.unranked_total ?? 0) - extra.unranked.length} more.</p> : null}
+        </details>
       ) : null}
     </section>
   );
@@ -391,11 +496,47 @@ function short(value: unknown): string {
   return JSON.stringify(value);
 }
 
-function MatchCard({ result }: { result: SearchResult }) {
+const VERDICT_WORDS: Record<GridCell["verdict"], string> = { agrees: "agrees", disagrees: "disagrees", not_compared: "not compared" };
+
+/** Each answer as said beside the record's value, with whether they agree. */
+function MatchGrid({ grid, externalId }: { grid: GridCell[]; externalId: string }) {
+  return (
+    <table className="match-grid">
+      <caption className="sr-only">Answers beside record {externalId}</caption>
+      <thead>
+        <tr>
+          <th scope="col">Attribute</th>
+          <th scope="col">Witness said</th>
+          <th scope="col">Record</th>
+          <th scope="col">
+            <span className="sr-only">Comparison</span>
+          </th>
+        </tr>
+      </thead>
+      <tbody>
+        {grid.map((c) => (
+          <tr key={c.key} className={c.verdict} data-attribute={c.key}>
+            <th scope="row">{c.label}</th>
+            <td>{c.said_text || <span className="muted">–</span>}</td>
+            <td>{c.record_text || <span className="muted">unknown</span>}</td>
+            <td className="verdict">
+              <span aria-hidden="true">{c.verdict === "agrees" ? "✓ " : c.verdict === "disagrees" ? "✗ " : "– "}</span>
+              {VERDICT_WORDS[c.verdict]}
+            </td>
+          </tr>
+        ))}
+      </tbody>
+    </table>
+  );
+}
+
+function MatchCard({ result, top, tiedWith, expert }: { result: SearchResult; top: number; tiedWith: number; expert: boolean }) {
   const { vocabulary } = useVocabulary();
+  const readable = result as SearchResult & Readable;
   const person = result.person as SearchResult["person"] & Record<string, unknown>;
   const photo = person.photos?.[0]?.url;
   const [pictureFailed, setPictureFailed] = useState(false);
+  const rules = Array.isArray(result.explanation?.rules) ? (result.explanation.rules as { text?: string }[]).filter((r) => r.text) : [];
   return (
     <li className="card match" data-rank={result.rank}>
       <figure>
@@ -414,17 +555,37 @@ function MatchCard({ result }: { result: SearchResult }) {
       </figure>
       <div className="match-body">
         <h3>
-          <span className="rank">#{result.rank}</span> {person.external_id}
-          <span className="score" title="score of the method, 0 to 1">
-            score {formatScore(result.score)}
-          </span>
+          <span className="rank">#{result.rank}</span> <Link href={`/records/${person.id}`}>{person.external_id}</Link>
+          <span className={`score${tiedWith > 1 ? " tied" : ""}`}>{scoreWords(readable, top, tiedWith)}</span>
         </h3>
-        <p className="record-line">
-          {dialogueAttributes(vocabulary)
-            .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, person[a.key])}`)
-            .join(" · ")}
-        </p>
-        <Explanation explanation={result.explanation} person={person} />
+        {readable.grid?.length ? (
+          <MatchGrid grid={readable.grid} externalId={person.external_id} />
+        ) : (
+          <>
+            <p className="record-line">
+              {dialogueAttributes(vocabulary)
+                .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, person[a.key])}`)
+                .join(" · ")}
+            </p>
+            <Explanation explanation={result.explanation} person={person} />
+          </>
+        )}
+        {rules.length ? (
+          <div className="rules">
+            <strong>Rules that fired, on the witness's answers:</strong>
+            <ul>
+              {rules.slice(0, 5).map((r, i) => (
+                <li key={i}>{r.text}</li>
+              ))}
+            </ul>
+          </div>
+        ) : null}
+        {expert ? (
+          <div className="internals">
+            <p className="muted">Score as the method gives it: {formatScore(result.score)}</p>
+            <Facts summary="Details" entries={Object.entries(result.explanation ?? {})} />
+          </div>
+        ) : null}
       </div>
     </li>
   );
@@ -433,7 +594,7 @@ function MatchCard({ result }: { result: SearchResult }) {
 const LIST_KEYS = ["agreed", "disagreed"] as const;
 
 /** Why a record is a possible match: the answers that agreed and disagreed, and what was not compared. */
-function Explanation({ explanation, heading, person }: { explanation: Record<string, unknown>; heading?: string; person: Record<string, unknown> }) {
+function Explanation({ explanation, heading, person, expert }: { explanation: Record<string, unknown>; heading?: string; person: Record<string, unknown>; expert?: boolean }) {
   const { vocabulary } = useVocabulary();
   if (!explanation || typeof explanation !== "object") return null;
   const witnesses = Array.isArray(explanation.witnesses) ? (explanation.witnesses as Record<string, unknown>[]) : null;
@@ -477,9 +638,9 @@ function Explanation({ explanation, heading, person }: { explanation: Record<str
         </p>
       ) : null}
       {witnesses
-        ? witnesses.map((w, i) => <Explanation key={i} explanation={w} heading={`Statement ${i + 1}`} person={person} />)
+        ? witnesses.map((w, i) => <Explanation key={i} explanation={w} heading={`Statement ${i + 1}`} person={person} expert={expert} />)
         : null}
-      {rest.length ? <Facts summary="Details" entries={rest} /> : null}
+      {rest.length && expert ? <Facts summary="Details" entries={rest} /> : null}
     </div>
   );
 }
