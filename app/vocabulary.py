@@ -488,3 +488,16 @@ THESIS_DEPARTURES: tuple[str, ...] = (
     "'under 4.5 ft' and 'over 6.6 ft'.",
     "Table 3.3.12, record S18: eyebrow 6 lies outside Table 3.3.7 (1-5); seeded as unknown.",
 )
+
+
+def in_order(answers: dict[str, object]) -> dict[str, object]:
+    """A stored description in the vocabulary's order, each range as {"from", "to"} (PostgreSQL's JSONB
+    keeps no key order); keys outside the vocabulary follow as they were."""
+    out: dict[str, object] = {}
+    for key in ATTRIBUTE_KEYS:
+        if key in answers:
+            value = answers[key]
+            out[key] = {"from": value["from"], "to": value["to"]} if isinstance(value, dict) and set(value) == {
+                "from", "to"} else value
+    out.update({k: v for k, v in answers.items() if k not in out})
+    return out

@@ -6,6 +6,7 @@ import json
 
 from sqlalchemy.orm import Session
 
+from app import vocabulary as vocab
 from app.audit.service import record
 from app.auth.principal import Principal
 from app.cases import repository
@@ -76,7 +77,7 @@ def statement_out(statement: Statement, superseded_by: int | None) -> StatementO
     return StatementOut(
         id=statement.id, case_id=statement.case_id, witness=statement.witness, version=statement.version,
         supersedes_id=statement.supersedes_id, superseded_by_id=superseded_by, is_current=superseded_by is None,
-        description=statement.answers, confidences=statement.confidences or {}, free_recall=statement.free_recall,
+        description=vocab.in_order(statement.answers or {}), confidences=statement.confidences or {}, free_recall=statement.free_recall,
         viewing_condition=statement.viewing_condition, condition_notes=statement.condition_notes,
         correction_reason=statement.correction_reason, entered_by=statement.entered_by,
         entered_at=statement.entered_at,

@@ -3,6 +3,7 @@ trained models, and the storing of a run, which commits at once (``insert_run_co
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterable
 from typing import Any
 
@@ -113,7 +114,8 @@ def person_runs(session: Session, person_id: int, *, created_by_id: int | None =
     ``created_by_id`` when given, or of cases that user opened)."""
     bind = session.get_bind()
     if bind.dialect.name == "postgresql":
-        held = SearchRun.results.contains([{"person_id": person_id}])
+        held = text("search_runs.results @> CAST(:held AS jsonb)").bindparams(
+            held=json.dumps([{"person_id": person_id}]))
     else:
         held = text("EXISTS (SELECT 1 FROM json_each(search_runs.results) "
                     "WHERE json_extract(json_each.value, '$.person_id') = :person_id)").bindparams(person_id=person_id)

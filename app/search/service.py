@@ -709,7 +709,20 @@ def answer_json(answer: dict[str, Any]) -> bytes:
 def case_searches(reader: Session, case_id: int, principal: Principal) -> list[SearchRunOut]:
     """The searches run for a case the caller may see, newest first."""
     cases.get_case(reader, case_id, principal)
-    return [SearchRunOut.model_validate(r, from_attributes=True) for r in repository.case_runs(reader, case_id)]
+    out = []
+    for run_row in repository.case_runs(reader, case_id):
+        item = SearchRunOut.model_validate(run_row, from_attributes=True)
+        item.request = _request_in_order(item.request)
+        out.append(item)
+    return out
+
+
+def _request_in_order(request: dict[str, Any] | None) -> dict[str, Any]:
+    """A stored request with its descriptions in the vocabulary's order (JSONB keeps none)."""
+    request = dict(request or {})
+    if isinstance(request.get("descriptions"), list):
+        request["descriptions"] = [vocab.in_order(d) if isinstance(d, dict) else d for d in request["descriptions"]]
+    return request
 
 
 def lineup(session: Session, reader: Session, principal: Principal, body: LineupIn) -> LineupOut:
@@ -774,7 +787,7 @@ def stored_search(session: Session, reader: Session, search_id: int, principal: 
     factory = METHODS.get(run_row.method)
     return {"id": run_row.id, "method": run_row.method, "label": getattr(factory, "label", run_row.method),
             "case_id": run_row.case_id, "statement_ids": list(run_row.statement_ids or []),
-            "request": run_row.request or {}, "created_by": run_row.created_by, "created_at": run_row.created_at,
+            "request": _request_in_order(run_row.request), "created_by": run_row.created_by, "created_at": run_row.created_at,
             "model_version": run_row.model_version, "disclaimer": DISCLAIMER, "results": out, **summary}
 
 

@@ -33,6 +33,7 @@ def test_statement_with_ranges_round_trips_exactly(client, officer):
     assert {k: got["description"][k] for k in SAID} == SAID
     # The JSON text, not only the values: whole numbers stay whole ("174", not "174.0").
     raw = client.get(f"/api/statements/{created.json()['id']}", headers=officer).text
+
     assert '"height_cm":{"from":174,"to":183}' in raw.replace(" ", "")
     correction = {**body, "description": {**SAID, "age": 40}, "reason": "witness corrected the age"}
     corrected = client.post(f"/api/statements/{created.json()['id']}/corrections", headers=officer, json=correction)
