@@ -88,11 +88,23 @@ def test_admin_filters_the_audit_trail(page: Page, server: Server) -> None:
     sign_in(page, "admin")
     page.get_by_role("navigation", name="Main").get_by_role("link", name="Audit trail").click()
     expect(page.locator("table.audit tbody tr").first).to_be_visible()
-    page.get_by_label("Action").fill("auth.login")
+    # Issue 19 item 8: the filters are choices (action type, user, outcome, dates), not free text.
+    page.get_by_label("Action").select_option("auth.login")
+    page.get_by_label("User").select_option("admin")
     page.get_by_role("button", name="Filter", exact=True).click()
     actions = page.locator("table.audit tbody td:nth-child(3)")
     expect(actions.filter(has_not_text="auth.login")).to_have_count(0)  # waits for the filtered page
-    expect(actions.first).to_have_text("auth.login")
+    expect(actions.first).to_have_text("Sign-in auth.login")
+    expect(page.locator("table.audit tbody td:nth-child(2)").filter(has_not_text="admin")).to_have_count(0)
+    # Readable rows: one line each, no raw JSON.
+    page.get_by_label("Action").select_option("")
+    page.get_by_label("User").select_option("")
+    page.get_by_role("button", name="Filter", exact=True).click()
+    expect(page.locator("table.audit tbody tr").first).to_be_visible()
+    details = page.locator("table.audit td.detail").all_inner_texts()
+    assert details and not any("{" in d or '"' in d for d in details), details
+    heights = page.eval_on_selector_all("table.audit tbody tr", "rows => rows.map(r => r.getBoundingClientRect().height)")
+    assert max(heights) < 80, heights
     page.get_by_role("button", name="Check the hash chain").click()
     expect(page.get_by_text("The chain is intact")).to_be_visible()
     screenshot(page, "audit-trail")

@@ -2,24 +2,73 @@
 import { useState } from "react";
 import { call } from "../api";
 import type { ChainOut } from "../client/types.gen";
-import { listAuditEvents, verifyAuditChain } from "../client/sdk.gen";
+import { listAuditEvents, listUsers, verifyAuditChain } from "../client/sdk.gen";
+import { Link } from "../router";
 import { DataTable, ErrorMessage, FilterForm, formatDate, Loaded, Pager, PageTitle, useAsync, useFilters } from "../ui";
 
 const PAGE = 50;
-const FIELDS = [
-  ["username", "User"],
-  ["action", "Action"],
-  ["object_type", "Object type"],
-  ["object_id", "Object id"],
-  ["outcome", "Outcome"],
-] as const;
 
-type Filters = Record<(typeof FIELDS)[number][0] | "since" | "until", string>;
+/**
+ * The kinds of event the service writes (app/**: audit `record(...)` calls), in words for the filter. The
+ * filter matches an action exactly; an action missing here still shows under "any action".
+ */
+export const AUDIT_ACTIONS: [string, string][] = [
+  ["auth.login", "Sign-in"],
+  ["auth.logout", "Sign-out"],
+  ["account.create", "Account created"],
+  ["account.update", "Account changed"],
+  ["case.create", "Case opened"],
+  ["case.update", "Case changed"],
+  ["case.view", "Case viewed"],
+  ["statement.create", "Statement taken"],
+  ["statement.correct", "Statement corrected"],
+  ["statement.view", "Statement viewed"],
+  ["statement.list", "Statements listed"],
+  ["search.run", "Search run"],
+  ["search.view", "Past search reopened"],
+  ["search.lineup", "Line-up fillers chosen"],
+  ["person.view", "Record viewed"],
+  ["person.list", "Records listed"],
+  ["person.create", "Record created"],
+  ["person.update", "Record changed"],
+  ["person.delete", "Record deleted"],
+  ["person.restore", "Record restored"],
+  ["person.import", "Records imported"],
+  ["person.history", "Record history viewed"],
+  ["person.appearances", "Record's searches viewed"],
+  ["person.photo_add", "Photo added"],
+  ["person.photo_view", "Photo viewed"],
+  ["person.composite_view", "Record composite viewed"],
+  ["view.create", "Training view added"],
+  ["view.import", "Training views imported"],
+  ["view.delete", "Training view deleted"],
+  ["sketch.create", "Sketch started"],
+  ["sketch.cancel", "Sketch cancelled"],
+];
+const OUTCOMES = ["success", "denied", "failed", "error"];
+
+type Filters = Record<"username" | "action" | "outcome" | "object_type" | "object_id" | "since" | "until", string>;
+
+/** An event's detail as one short line ("method: query · results: 30"), never a wall of JSON. */
+export function detailLine(detail: Record<string, unknown>): string {
+  return Object.entries(detail)
+    .map(([k, v]) => {
+      let text: string;
+      if (v === null || v === undefined) text = "–";
+      else if (Array.isArray(v)) text = v.length <= 4 && v.every((x) => typeof x !== "object") ? v.join(", ") : `${v.length} items`;
+      else if (typeof v === "object") text = `${Object.keys(v).length} fields`;
+      else text = String(v);
+      return `${k.replace(/_/g, " ")}: ${text.length > 60 ? `${text.slice(0, 57)}…` : text}`;
+    })
+    .join(" · ");
+}
 
 export function AuditPage() {
   const { filters, set, applied, offset, setOffset, apply, clear } = useFilters<Filters>();
   const [chain, setChain] = useState<ChainOut | null>(null);
   const [chainError, setChainError] = useState<unknown>(null);
+  const users = useAsync(() => call(listUsers()), []);
+  const actionWords = new Map(AUDIT_ACTIONS);
   const events = useAsync(() => {
     const query: Record<string, unknown> = { offset, limit: PAGE };
     for (const [k, v] of Object.entries(applied)) {
@@ -56,18 +105,60 @@ export function AuditPage() {
       ) : null}
       <ErrorMessage error={chainError} />
       <FilterForm label="Filter the audit trail" onFilter={apply} onClear={clear}>
-        {FIELDS.map(([key, label]) => (
-          <label key={key}>
-            {label}
-            <input value={filters[key] ?? ""} onChange={(e) => set(key, e.target.value)} />
-          </label>
-        ))}
         <label>
-          From
+          Action
+          <select value={filters.action ?? ""} onChange={(e) => set("action", e.target.value)}>
+            <option value="">any action</option>
+            {AUDIT_ACTIONS.map(([code, words]) => (
+              <option key={code} value={code}>
+                {words} ({code})
+              </option>
+            ))}
+          </select>
+        </label>
+        <label>
+          User
+          <select value={filters.username ?? ""} onChange={(e) => set("username", e.target.value)}>
+            <option value="">anyone</option>
+            {(users.data ?? []).map((u) => (
+              <option key={u.username} value={u.username}>
+                {u.username} ({u.role})
+              </option>
+            ))}
+          </select>
+        </label>
+        <label>
+          Outcome
+          <select value={filters.outcome ?? ""} onChange={(e) => set("outcome", e.target.value)}>
+            <option value="">any outcome</option>
+            {OUTCOMES.map((o) => (
+              <option key={o} value={o}>
+                {o}
+              </option>
+            ))}
+          </select>
+        </label>
+        <label>
+          Object type
+          <select value={filters.object_type ?? ""} onChange={(e) => set("object_type", e.target.value)}>
+            <option value="">any</option>
+            {["case", "statement", "person", "search", "view", "sketch", "user"].map((o) => (
+              <option key={o} value={o}>
+                {o}
+              </option>
+            ))}
+          </select>
+        </label>
+        <label>
+          Object id
+          <input value={filters.object_id ?? ""} onChange={(e) => set("object_id", e.target.value)} inputMode="numeric" size={8} />
+        </label>
+        <label>
+          From (date and time)
           <input type="datetime-local" value={filters.since ?? ""} onChange={(e) => set("since", e.target.value)} />
         </label>
         <label>
-          Until
+          Until (date and time)
           <input type="datetime-local" value={filters.until ?? ""} onChange={(e) => set("until", e.target.value)} />
         </label>
       </FilterForm>
@@ -80,18 +171,26 @@ export function AuditPage() {
                   <td>{formatDate(e.at)}</td>
                   <td>{e.username}</td>
                   <td>
-                    <code>{e.action}</code>
+                    {actionWords.get(e.action) ?? e.action} <code className="muted">{e.action}</code>
                   </td>
                   <td>
-                    {e.object_type}
-                    {e.object_id ? ` ${e.object_id}` : ""}
+                    {e.object_type === "person" && e.object_id ? (
+                      <Link href={`/records/${e.object_id}`}>record {e.object_id}</Link>
+                    ) : e.object_type === "case" && e.object_id ? (
+                      <Link href={`/cases/${e.object_id}`}>case {e.object_id}</Link>
+                    ) : (
+                      <>
+                        {e.object_type}
+                        {e.object_id ? ` ${e.object_id}` : ""}
+                      </>
+                    )}
                   </td>
                   <td>
                     <span className={`badge ${e.outcome}`}>{e.outcome}</span>
                   </td>
                   <td>{e.client_ip}</td>
-                  <td className="detail">
-                    <code>{Object.keys(e.detail).length ? JSON.stringify(e.detail) : ""}</code>
+                  <td className="detail" title={Object.keys(e.detail).length ? JSON.stringify(e.detail) : undefined}>
+                    {detailLine(e.detail)}
                   </td>
                 </tr>
               ))}

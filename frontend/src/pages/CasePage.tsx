@@ -152,7 +152,11 @@ function CaseSearches({ caseId }: { caseId: number }) {
         >
           {searches.data.map((s) => (
             <tr key={String(s.id)}>
-              <td>{formatDate(s.created_at)}</td>
+              <td>
+                <Link href={`/cases/${caseId}/search?search=${s.id}`} aria-label={`Reopen the search of ${formatDate(s.created_at)}`}>
+                  {formatDate(s.created_at)}
+                </Link>
+              </td>
               <td>{s.method}</td>
               <td>{s.created_by}</td>
               <td>{s.statement_ids.length || "description"}</td>

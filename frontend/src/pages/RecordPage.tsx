@@ -3,21 +3,13 @@
 // every row of the records table links here.
 import { useState } from "react";
 import { call, isMissingEndpoint } from "../api";
-import { deletePerson, getPerson, listViews, personHistory, restorePerson } from "../client/sdk.gen";
-import * as sdk from "../client/sdk.gen";
+import { deletePerson, getPerson, listViews, personAppearances, personHistory, restorePerson } from "../client/sdk.gen";
 import { Link } from "../router";
 import { useSession } from "../session";
 import { personComposite } from "../sketches";
 import { DataTable, ErrorMessage, formatDate, Loaded, Loading, PageTitle, useAsync } from "../ui";
 import { dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 import { RecordForm } from "./RecordsPage";
-
-/** GET /api/persons/{id}/appearances (issue 19), typed here until every deployment serves it. */
-interface Appearances {
-  searches: { search_id: number; case_id: number | null; case_reference: string | null; method: string; rank: number; score: number; created_by: string; created_at: string }[];
-  cases: { case_id: number; reference: string; title: string }[];
-  limited: boolean;
-}
 
 export function RecordPage({ personId }: { personId: number }) {
   const { can } = useSession();
@@ -122,21 +114,14 @@ export function RecordPage({ personId }: { personId: number }) {
       </div>
       <RecordAppearances personId={p.id} />
       {can("analyst") ? <RecordViews externalId={p.external_id} /> : null}
-      {can("analyst") ? <RecordHistory personId={p.id} /> : null}
+      {can("analyst") ? <RecordHistory key={`${p.version}-${p.deleted_at ?? ""}`} personId={p.id} /> : null}
     </section>
   );
 }
 
 function RecordAppearances({ personId }: { personId: number }) {
-  // The route is issue 19's; the console says so plainly where a service does not serve it yet.
-  const fetcher = (sdk as Record<string, unknown>).personAppearances as
-    | ((o: { path: { person_id: number } }) => Promise<unknown>)
-    | undefined;
-  const found = useAsync(
-    () => (fetcher ? (call(fetcher({ path: { person_id: personId } }) as never) as Promise<Appearances>) : Promise.reject(new Error("missing"))),
-    [personId],
-  );
-  if (!fetcher || isMissingEndpoint(found.error)) {
+  const found = useAsync(() => call(personAppearances({ path: { person_id: personId } })), [personId]);
+  if (isMissingEndpoint(found.error)) {
     return (
       <>
         <h2>Searches and cases</h2>

@@ -2,12 +2,12 @@
 // search run again without taking the statement again (the thesis's refinement loop).
 import { type FormEvent, useEffect, useMemo, useState } from "react";
 import { call, isMissingEndpoint } from "../api";
-import type { CaseSearchIn, SearchIn, SearchMethodOut, SearchOut, SearchResult, StatementOut } from "../client/types.gen";
-import { correctStatement, getCase, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
+import type { CaseSearchIn, PersonOut, SearchIn, SearchMethodOut, SearchOut, SearchResult, StatementOut, StoredSearchOut } from "../client/types.gen";
+import { correctStatement, getCase, getSearch, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
 import { CONFIDENCE_LABELS } from "../dialogue/state";
 import { createSketch, personComposite } from "../sketches";
 import { Link, navigate, useLocation } from "../router";
-import { ErrorMessage, Loading, PageTitle, TableWrap, useAsync } from "../ui";
+import { type Async, ErrorMessage, formatDate, Loading, PageTitle, TableWrap, useAsync } from "../ui";
 import { type Attribute, type Choice, choicesFor, saidKey, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
 
 const PAGE_SIZES = [10, 20, 30];
@@ -24,6 +24,9 @@ export function SearchPage({ caseId }: { caseId: number }) {
   const statements = useAsync(() => call(listStatements({ path: { case_id: caseId }, query: { current_only: true } })), [caseId]);
   const methods = useAsync(() => call(listSearchMethods()), []);
   const wanted = query.get("statement");
+  // A past search of the case, reopened from the case page (?search=ID): its stored possible matches.
+  const pastId = Number(query.get("search")) || null;
+  const past = useAsync(() => (pastId ? call(getSearch({ path: { search_id: pastId } })) : Promise.resolve(null)), [pastId]);
 
   const [selected, setSelected] = useState<number[] | null>(null);
   const [method, setMethod] = useState("");
@@ -198,6 +201,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
           current views is being trained. Search again in a moment for it.
         </p>
       ) : null}
+      {!result && pastId ? <PastSearch state={past} methods={methods.data ?? []} page={page} pageSize={pageSize} setPage={setPage} /> : null}
       {result ? (
         <Results
           result={result}
@@ -209,6 +213,42 @@ export function SearchPage({ caseId }: { caseId: number }) {
         />
       ) : null}
     </section>
+  );
+}
+
+/** A stored search, as it answered then (records deleted since are said, not silently dropped). */
+function PastSearch({ state, methods, page, pageSize, setPage }: {
+  state: Async<StoredSearchOut | null>;
+  methods: SearchMethodOut[];
+  page: number;
+  pageSize: number;
+  setPage: (p: number) => void;
+}) {
+  if (state.error) return <ErrorMessage error={state.error} title="The past search could not be opened" />;
+  if (!state.data) return <Loading what="the past search" />;
+  const s = state.data;
+  const kept = s.results.filter((r) => r.person !== null);
+  const gone = s.results.length - kept.length;
+  const changed = kept.filter((r) => r.changed_since).length;
+  const asOut = {
+    method: s.method,
+    disclaimer: s.disclaimer,
+    search_id: s.id,
+    top_ties: s.top_ties,
+    carrying_weight: s.carrying_weight,
+    weight_rule: s.weight_rule,
+    results: kept.map((r) => ({ ...r, person: r.person as PersonOut, explanation: {} })),
+  } as SearchOut;
+  const m = methods.find((x) => x.name === s.method);
+  return (
+    <>
+      <p className="notice past-search" role="status">
+        A past search, reopened: run by {s.created_by} on {formatDate(s.created_at)}, possible matches as they were then.
+        {gone ? ` ${gone} record${gone === 1 ? " has" : "s have"} been deleted since.` : ""}
+        {changed ? ` ${changed} record${changed === 1 ? " has" : "s have"} changed since.` : ""} Search again for today's ranking.
+      </p>
+      <Results result={asOut} page={page} pageSize={pageSize} setPage={setPage} refined={false} methodLabel={s.label || (m ? methodWords(m).label : s.method)} />
+    </>
   );
 }
 
