@@ -99,7 +99,8 @@ def cmd_evaluate(args: argparse.Namespace) -> None:
     from app.evaluation.evaluate import run_evaluation
 
     result = run_evaluation(persons=args.persons, train_views=args.train_views, test_views=args.test_views,
-                            seed=args.seed, methods=args.methods or None, simulator=args.simulator)
+                            seed=args.seed, methods=args.methods or None, simulator=args.simulator,
+                            answers=args.answers)
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
     else:
@@ -205,6 +206,8 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--methods", nargs="*")
     p.add_argument("--simulator", default="calibrated", choices=["calibrated", "calibrated_v1", "first_principles"],
                    help="witness simulator preset (see docs/evaluation.md)")
+    p.add_argument("--answers", default="exact", choices=["exact", "bands"],
+                   help="test witnesses say ages and heights as numbers, or as the band they fall in (ranges)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_evaluate)
 

@@ -31,6 +31,8 @@ def _method_factories() -> dict[str, Any]:
     return {
         "query": lambda: QueryMethod(use_confidence=False),
         "query_trusted": lambda: QueryMethod(use_confidence=True, name="query_trusted"),
+        # A range said by the witness as the filter's window itself (the default widens it by +-5 too).
+        "query_range_only": lambda: QueryMethod(use_confidence=False, widen_ranges=False, name="query_range_only"),
         "roughset": RoughSetMethod,
         "witness_model": WitnessModel,
         "witness_model_dirichlet": lambda: WitnessModel(perception="dirichlet", name="witness_model_dirichlet"),
@@ -159,13 +161,17 @@ def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2
                    methods: Sequence[str | Method] | None = None, conditions: Sequence[str] = ("viewed", "forensic"),
                    fusion: bool = True, limit: int = 30,
                    simulator: str | witnesses.SimulatorParams = witnesses.DEFAULT_PRESET,
-                   ) -> EvaluationResult:
+                   answers: str = "exact") -> EvaluationResult:
     """Simulate, fit every method per condition, rank every test view (docs/evaluation.md).
 
     ``methods``: names from ``EVALUATION_METHODS`` or (unfitted) Method instances; default
     ``DEFAULT_METHODS``. ``simulator``: the simulator preset, "calibrated" (default) or
     "first_principles" (``witnesses.PRESETS``). Deterministic for a given seed and preset.
+    ``answers``: "exact" (the test witnesses say a number), or "bands" (they pick the Table 3.3.2 band of
+    the age and height they would have said, as in the console: a range as said).
     """
+    if answers not in ANSWER_FORMS:
+        raise ValueError(f"answers must be one of {', '.join(ANSWER_FORMS)}, got {answers!r}")
     if persons < 2 or train_views < 0 or test_views < 1:
         raise ValueError("need persons >= 2, train_views >= 0 and test_views >= 1")
     params = witnesses.SimulatorParams.preset(simulator)  # ValueError naming the presets
@@ -184,6 +190,8 @@ def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2
         views = train.training_views()
         test_encoded = test.training_views()
         descriptions = [test_encoded.description(i) for i in range(len(test))]
+        if answers == "bands":
+            descriptions = [as_band_picks(d) for d in descriptions]
         order = np.argsort(test.person, kind="stable")
         groups = np.split(order, np.cumsum(np.bincount(test.person, minlength=persons))[:-1])
         for m in wanted:
@@ -205,6 +213,31 @@ def run_evaluation(persons: int = 300, train_views: int = 5, test_views: int = 2
         result.notes.append("oracle_views = the simulator's likelihood with the perceived values inferred from the "
                             "same training views under the true model: about the best any method can do here.")
     return result
+
+
+ANSWER_FORMS = ("exact", "bands")
+
+
+def as_band_picks(d: EncodedDescription) -> EncodedDescription:
+    """The description with its age and height said as the Table 3.3.2 band each falls in (the band's
+    range, ``vocabulary.band_range``), as a witness picking bands in the console says them."""
+    from dataclasses import replace
+
+    from app import vocabulary as vocab
+
+    changes: dict[str, Any] = {}
+    ranges = dict(d.ranges)
+    if d.known("age"):
+        said = vocab.band_range("age", vocab.AGE_BANDS[vocab.age_band(d.age)])
+        ranges["age"] = said
+        changes.update(age_low=float(said["from"]), age_high=float(said["to"]),
+                       age=int((said["from"] + said["to"]) // 2))
+    if d.known("height_cm"):
+        said = vocab.band_range("height_cm", vocab.HEIGHT_BANDS[vocab.height_band(d.height)])
+        ranges["height_cm"] = said
+        changes.update(height_low=float(said["from"]), height_high=float(said["to"]),
+                       height=(said["from"] + said["to"]) / 2)
+    return replace(d, ranges=ranges, **changes)
 
 
 def _evaluate(result: EvaluationResult, name: str, condition: str, gallery: Gallery, method: Method | None,

@@ -34,6 +34,14 @@ MERGE_TOL_MM = 0.3
 SIMPLIFY_TOL_MM = 0.1
 PLAN_SECONDS = 1.0
 SCENE_FPS = 20.0
+# The 3-D view plays the drawing back this many times faster than the arm drew it (a 145 s drawing in
+# about 18 s); its time slider still shows every frame.
+SCENE_SPEED = 8.0
+# Where each stage starts on the job's progress bar, by its measured share of a job's time (a description
+# sketch here: planning 1 s, simulation 4.4 s, outputs 0.4 s, the 3-D view 5.4 s of 11.3 s), so the bar
+# moves with the work instead of jumping from 0 to 88 %.
+STAGE_AT = {"strokes": 0.0, "planning": 0.01, "simulating": 0.10, "outputs": 0.50, "3-D view": 0.53}
+STAGE_END = 0.99
 
 
 class Cancelled(Exception):
@@ -67,7 +75,7 @@ def run(*, description: dict[str, Any] | None = None, photo: bytes | None = None
     started = time.perf_counter()
     files: dict[str, tuple[str, bytes]] = {}
     notes: dict[str, Any] = {}
-    _stage(progress, 0.02, "strokes", should_stop)
+    _stage(progress, STAGE_AT["strokes"], "strokes", should_stop)
     if description is not None:
         drawn = composite(description)
         strokes = drawn.strokes
@@ -83,7 +91,7 @@ def run(*, description: dict[str, Any] | None = None, photo: bytes | None = None
     # Face frame units -> board millimetres: the frame is scaled into the drawing area, aspect kept.
     x0, y0, x1, y1 = drawing_area
     mm_per_unit = min((x1 - x0) / FRAME_WIDTH, (y1 - y0) / FRAME_HEIGHT) * 1000.0
-    _stage(progress, 0.08, "planning", should_stop)
+    _stage(progress, STAGE_AT["planning"], "planning", should_stop)
     planned = plan(strokes, merge_tol=MERGE_TOL_MM / mm_per_unit, simplify_tol=SIMPLIFY_TOL_MM / mm_per_unit,
                    start=(0.0, FRAME_HEIGHT), time_limit_s=PLAN_SECONDS)
     ordered = [s for s in planned.strokes if len(s) >= 2]
@@ -95,22 +103,29 @@ def run(*, description: dict[str, Any] | None = None, photo: bytes | None = None
     # eqs. 4.4-4.5 with one scale: the whole face frame goes into the reachable rectangle.
     board_strokes = [image_to_board(s, drawing_area, image_rect=(0.0, 0.0, FRAME_WIDTH, FRAME_HEIGHT))[:, :2]
                      for s in ordered]
-    _stage(progress, 0.15, "simulating", should_stop)
+    _stage(progress, STAGE_AT["simulating"], "simulating", should_stop)
 
     def sim_progress(fraction: float) -> None:
-        _stage(progress, 0.15 + 0.65 * fraction, "simulating", should_stop)
+        at, end = STAGE_AT["simulating"], STAGE_AT["outputs"]
+        _stage(progress, at + (end - at) * fraction, "simulating", should_stop)
 
     board = BoardPlacement()
     drawing = simulate_drawing(board_strokes, board=board, progress=sim_progress)
-    _stage(progress, 0.82, "outputs", should_stop)
+    _stage(progress, STAGE_AT["outputs"], "outputs", should_stop)
     files["drawing.svg"] = ("image/svg+xml", drawing_svg(drawing.result, board).encode())
     files["drawing.png"] = ("image/png", drawing_png(drawing.result, board))
     trajectory = drawing.trajectory_json()
     files["trajectory.json"] = ("application/json", json.dumps(trajectory, separators=(",", ":")).encode())
     if with_scene:
-        _stage(progress, 0.88, "3-D view", should_stop)
+        _stage(progress, STAGE_AT["3-D view"], "3-D view", should_stop)
+
+        def scene_progress(fraction: float) -> None:
+            at = STAGE_AT["3-D view"]
+            _stage(progress, at + (STAGE_END - at) * fraction, "3-D view", should_stop)
+
         files["scene.html"] = ("text/html", record_scene(drawing.result, board, drawing.pen, fps=SCENE_FPS,
-                                                         title="Simulated NAO drawing").encode())
+                                                         title="Simulated NAO drawing", speed=SCENE_SPEED,
+                                                         progress=scene_progress).encode())
     metrics = {key: _plain(value) for key, value in drawing.metrics.items()}
     metrics.update({
         "strokes": planned.after.strokes,
@@ -122,6 +137,7 @@ def run(*, description: dict[str, Any] | None = None, photo: bytes | None = None
         "simulated_pen_up_mm": _plain(drawing.metrics.get("pen_up_mm")),
         "drawing_width_mm": width_mm,
         "job_wall_s": time.perf_counter() - started,
+        "replay_speed": SCENE_SPEED if with_scene else None,
     })
     return PipelineOutput(files=files, metrics=metrics, notes=notes)
 

@@ -13,6 +13,7 @@ import logging
 import os
 import socket
 import threading
+import time
 import uuid
 from collections.abc import Callable
 from datetime import timedelta
@@ -31,6 +32,8 @@ from app.sketches import repository
 log = logging.getLogger("app.sketches")
 
 WORKER_ID = f"{socket.gethostname()}:{os.getpid()}"
+# The share of the job after which its progress is written before the next heartbeat is due.
+PROGRESS_STEP = 0.03
 
 
 @huey.task(retries=0)
@@ -84,6 +87,10 @@ class Heartbeat:
         self.progress, self.stage = 0.0, "starting"
         self.stop_requested = False
         self._done = threading.Event()
+        # A step of progress is written at once (at most twice a second), not only at the next beat:
+        # a bar that only moves every few seconds jumps from 0 to most of the way.
+        self._wake = threading.Event()
+        self._written, self._written_at = 0.0, 0.0
         self._thread = threading.Thread(target=self._run, name=f"heartbeat-{job_id}", daemon=True)
 
     def __enter__(self) -> "Heartbeat":
@@ -92,12 +99,17 @@ class Heartbeat:
 
     def __exit__(self, *exc: object) -> None:
         self._done.set()
+        self._wake.set()
         self._thread.join(timeout=self.interval + 5)
 
     def update(self, progress: float, stage: str) -> None:
+        moved = stage != self.stage
         self.progress, self.stage = max(self.progress, min(progress, 0.99)), stage
+        if (moved or self.progress - self._written >= PROGRESS_STEP) and time.monotonic() - self._written_at >= 0.5:
+            self._wake.set()
 
     def beat(self) -> None:
+        self._written, self._written_at = self.progress, time.monotonic()
         with session_scope() as session:
             wanted = repository.beat(session, self.job_id, self.worker, progress=self.progress,
                                      stage=self.stage, now=utcnow())
@@ -105,7 +117,11 @@ class Heartbeat:
             self.stop_requested = True
 
     def _run(self) -> None:
-        while not self._done.wait(self.interval):
+        while True:
+            self._wake.wait(self.interval)
+            self._wake.clear()
+            if self._done.is_set():
+                break
             try:
                 self.beat()
             except OperationalError:

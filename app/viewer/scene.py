@@ -11,7 +11,7 @@ playback bar and no external assets. viser's rich console is kept quiet while an
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
 import numpy as np
@@ -112,8 +112,13 @@ def _thin(points: np.ndarray, spacing: float) -> np.ndarray:
 
 def record_scene(result: SimulationResult, board: BoardPlacement, pen: Pen | None = None,
                  fps: float = 25.0, max_frames: int = 1500, ink_spacing: float = 0.0003,
-                 title: str | None = None, dark_mode: bool = False) -> str:
-    """The recorded 3-D playback of a simulated drawing, as one standalone HTML page."""
+                 title: str | None = None, dark_mode: bool = False, speed: float = 1.0,
+                 progress: Callable[[float], None] | None = None) -> str:
+    """The recorded 3-D playback of a simulated drawing, as one standalone HTML page.
+
+    ``speed`` plays it back that many times faster than the arm drew (the frames are the same, the
+    pauses between them shorter); ``progress`` is told the share of frames recorded so far.
+    """
     pen = pen or Pen()
     times = frame_times(result, fps, max_frames)
     angles = np.column_stack([np.interp(times, result.times, result.angles[:, j])
@@ -121,11 +126,13 @@ def record_scene(result: SimulationResult, board: BoardPlacement, pen: Pen | Non
     frame_of_sample = np.searchsorted(times, result.times, side="left")
 
     with quiet_viser():
-        return _record(result, board, pen, times, angles, frame_of_sample, ink_spacing, title, dark_mode)
+        return _record(result, board, pen, times, angles, frame_of_sample, ink_spacing, title, dark_mode,
+                       max(speed, 1e-3), progress)
 
 
 def _record(result: SimulationResult, board: BoardPlacement, pen: Pen, times: np.ndarray, angles: np.ndarray,
-            frame_of_sample: np.ndarray, ink_spacing: float, title: str | None, dark_mode: bool) -> str:
+            frame_of_sample: np.ndarray, ink_spacing: float, title: str | None, dark_mode: bool,
+            speed: float, progress: Callable[[float], None] | None) -> str:
     server = viser.ViserServer(host="127.0.0.1", port=0, verbose=False)
     try:
         scene = server.scene
@@ -176,8 +183,11 @@ def _record(result: SimulationResult, board: BoardPlacement, pen: Pen, times: np
         serializer = server.get_scene_serializer()
         contact = result.contact
         ink_board = result.tip_board[:, :2]
-        dt = float(times[1] - times[0]) if len(times) > 1 else 0.0
+        dt = (float(times[1] - times[0]) if len(times) > 1 else 0.0) / speed
+        every = max(len(times) // 50, 1)
         for k in range(len(times)):
+            if progress is not None and k % every == 0:
+                progress(k / len(times))
             with server.atomic():
                 for i, handle in enumerate(joints):
                     handle.wxyz = _joint_wxyz(nao.RIGHT_ARM[i].axis, float(angles[k, i]))

@@ -105,8 +105,9 @@ def test_search_request_is_stored_as_said_and_explained_as_said(client, analyst,
     case = _case(client, officer, "AS-4")
     body = client.post("/api/search", headers=officer,
                        json={"description": SAID, "method": "query", "case_id": case["id"]}).json()
-    # The range is the window: R-2 (38) and R-4 (50) are filtered out, R-1 and R-3 kept.
-    assert [r["person"]["external_id"] for r in body["results"]] == ["R-1", "R-3"]
+    # The range +-5 years is the window: R-2 (38, within 26-40) kept, R-4 (50) filtered out.
+    assert [r["person"]["external_id"] for r in body["results"]] == ["R-1", "R-2", "R-3"]
+    assert body["results"][0]["explanation"]["filters"]["age"]["admitted"] == [26, 40]
     filters = body["results"][0]["explanation"]["filters"]
     assert filters["age"]["said"] == "31-35 years" and filters["height_cm"]["said"] == "5.7-6.0 ft"
     grid = {row["key"]: row for row in body["results"][0]["grid"]}

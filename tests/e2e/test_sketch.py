@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 from playwright.sync_api import Page, expect
 
@@ -20,23 +22,53 @@ def _sketch_api(server: Server) -> None:
 
 
 def test_sketch_from_a_statement_runs_to_done(page: Page, server: Server) -> None:
-    case_id, _ = api_case(server)
+    case_id, reference = api_case(server)
     api_statement(server, case_id, S1)
     sign_in(page, "officer")
     page.goto(f"/cases/{case_id}")
+    seen: list[tuple[str, float]] = []
+
+    def watch(response) -> None:
+        if re.search(r"/api/sketches/\d+$", response.url) and response.request.method == "GET":
+            body = response.json()
+            seen.append((body["status"], body.get("progress") or 0.0))
+
+    page.on("response", watch)
     page.get_by_role("button", name="Draw a sketch").click()
     expect(page.get_by_role("heading", level=1)).to_contain_text("Sketch")
+    # Issue 19 item 9: the case by its reference, not "case 1".
+    expect(page.locator(".crumbs")).to_contain_text(reference)
     status = page.locator(".sketch-status .badge")
-    expect(status).to_have_text("done", timeout=150_000)
+    expect(status).to_have_attribute("data-status", "running", timeout=60_000)
+    running = status.inner_text()
+    assert running.startswith("Drawing") and "running" not in running, running  # not "running starting"
+    expect(status).to_have_text("Done", timeout=150_000)  # not "done done"
     screenshot(page, "sketch-done")
+    page.set_viewport_size({"width": 390, "height": 844})
+    screenshot(page, "sketch-done-phone")
+    page.set_viewport_size({"width": 1366, "height": 900})
+    screenshot(page, "sketch-done-1366")
+
+    # The progress moved with the work: several steps, none from 0 to most of the way at once.
+    progress = [p for st, p in seen if st == "running"]
+    steps = sorted(set(progress))
+    assert len(steps) >= 4, seen
+    jumps = [b - a for a, b in zip([0.0, *progress], progress, strict=False)]
+    assert max(jumps) <= 0.4, seen
 
     expect(page.get_by_role("img", name="Composite sketch built from the chosen prototypes")).to_be_visible()
     drawing = page.get_by_role("img", name="The drawing the simulated NAO arm made with its pen")
     expect(drawing).to_be_visible()
     assert page.evaluate("(img) => img.naturalWidth > 0", drawing.element_handle())
-    metrics = page.locator("table.metrics")
+    metrics = page.locator("table.metrics").first
     for name in CONTRACT_METRICS:
         expect(metrics).to_contain_text(name.replace("_", " "))
+    # The robotics figures beyond those seven are behind "Details", below the 3-D view, not 29 rows above it.
+    expect(metrics.locator("tr")).to_have_count(len(CONTRACT_METRICS))
+    expect(page.locator("details.more-figures")).not_to_have_attribute("open", "")
+    assert page.evaluate("() => { const s = document.querySelector('iframe.scene'), f = document.querySelector('table.metrics');"
+                         " return s.getBoundingClientRect().top < f.getBoundingClientRect().top }")
+    expect(page.get_by_text(re.compile(r"Played back \d+× faster than the arm drew"))).to_be_visible()
     scene = page.locator("iframe.scene")
     expect(scene).to_have_attribute("title", "Recorded 3-D view of the simulated NAO arm drawing the sketch "
                                              "(play button and time slider inside)")
@@ -59,7 +91,7 @@ def test_sketch_from_an_uploaded_photo(page: Page, server: Server) -> None:
     page.get_by_label("Sketch from a photo").set_input_files(str(PHOTOS / "astronaut.jpg"))
     page.get_by_role("button", name="Start sketch").click()
     expect(page.get_by_text("Drawn from an uploaded photo.")).to_be_visible()
-    expect(page.locator(".sketch-status .badge")).to_have_text("done", timeout=150_000)
+    expect(page.locator(".sketch-status .badge")).to_have_text("Done", timeout=150_000)
     expect(page.get_by_role("img", name="The drawing the simulated NAO arm made with its pen")).to_be_visible()
     screenshot(page, "sketch-photo-done")
 
@@ -70,7 +102,7 @@ def test_a_photo_without_a_face_fails_with_a_reason(page: Page, server: Server) 
     page.goto(f"/cases/{case_id}")
     page.get_by_label("Sketch from a photo").set_input_files(str(PHOTOS / "rocket.jpg"))
     page.get_by_role("button", name="Start sketch").click()
-    expect(page.locator(".sketch-status .badge")).to_have_text("failed", timeout=150_000)
+    expect(page.locator(".sketch-status .badge")).to_have_text("Failed", timeout=150_000)
     reason = page.get_by_role("alert")
     expect(reason).to_contain_text("The sketch failed:")
     assert len(reason.inner_text()) > len("The sketch failed: ") + 5  # says why, not just that

@@ -30,9 +30,10 @@ AGE_INTERVAL = 5.0  # years, eq. 3.7
 HEIGHT_INTERVAL = 7.62  # cm, eq. 3.8
 # Heights are stored as float32 of values rounded to 0.01 cm: a tolerance keeps "+-5 cm" inclusive.
 _HEIGHT_EPS = 1e-3
-# A range as said is the filter's window itself (False) or widened by the +-5 windows too (True):
-# measured with ``python -m app evaluate`` in docs/search.md (ranges) and docs/thesis-errata.md.
-WIDEN_RANGES = False
+# A range as said is widened by the +-5 windows too (True) or is the filter's window itself (False):
+# measured with ``python -m app evaluate --answers bands`` in docs/search.md (ranges) and
+# docs/thesis-errata.md: the range alone filtered the true person out of 47 % of band-picked searches.
+WIDEN_RANGES = True
 
 
 def _distance(values: np.ndarray, low: float, high: float) -> np.ndarray:
@@ -54,8 +55,8 @@ class QueryMethod(Method):
                    "score = agreeing / compared facial attributes (Hamming), ties by age/height closeness.")
     learned = False
     label = "Description filter and match count"
-    how_it_works = ("Records whose gender, age and height fit what the witness said are kept: an exact age or "
-                    "height allows 5 years or 5 cm either way, a range given by the witness is used as said. "
+    how_it_works = ("Records whose gender, age and height fit what the witness said are kept, allowing 5 years "
+                    "or 5 cm either way beyond what was said (beyond both ends of a range such as 31-35 years). "
                     "The records kept are then ordered by how many of the face answers they share with the "
                     "witness, and then by how close their age and height are.")
     score_meaning = ("The share of the compared face answers that the record has too: 1 means every compared face "
