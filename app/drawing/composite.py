@@ -1,5 +1,8 @@
 """The composite sketch of a witness description (thesis chapter 4.1, Figure 4.1.1).
 
+``composite()`` is what the pen draws (tone as hatching); ``composite_svg()`` is what the screen shows
+(tone as a skin colour filling the outline).
+
 Each facial answer picks its prototype from ``app.drawing.prototypes``; the composite is their
 union, drawn in the order of Figure 4.1.1 (outline, shading, brows, eyes, nose, lips, mark), in the
 200 x 260 face frame. An unknown answer draws the neutral default and is listed in
@@ -17,8 +20,11 @@ from app.drawing.prototypes import (
     FEATURE_ORDER,
     FRAME_HEIGHT,
     FRAME_WIDTH,
+    TONE_COLOURS,
+    feature_layers,
     feature_strokes,
     prototype_label,
+    tone_fill,
 )
 from app.drawing.svg import Layer, svg_document
 
@@ -74,6 +80,18 @@ def composite_svg(description: dict[str, object], *, width_mm: float = 200.0,
         drawn = [prototype_label(k, c) if k not in result.used_defaults else result.used_defaults[k]
                  for k, c in result.codes.items()]
         title = "Composite sketch: " + "; ".join(drawn)
-    layers = [Layer(result.features[key], width=0.8, name=key) for key in FEATURE_ORDER]
+    # On screen the tone is the skin's colour filling the outline (drawn over it with the same line), not
+    # the pen's hatching, which reads as a net on a dark face; an unknown tone is left unfilled.
+    tone = None if "face_tone" in result.used_defaults else result.codes["face_tone"]
+    layers: list[Layer] = []
+    for key in FEATURE_ORDER:
+        if key == "face_tone":
+            if tone is not None:
+                layers.append(Layer(tone_fill(tone, result.codes["face_type"]),  # type: ignore[arg-type]
+                                    width=0.8, fill=TONE_COLOURS[tone], name=key))
+        elif key == "face_type":
+            layers.append(Layer(result.features[key], width=0.8, name=key))
+        else:
+            layers.extend(feature_layers(result.features[key], tone, width=0.8, name=key))
     return svg_document(layers, view_box=(0.0, 0.0, FRAME_WIDTH, FRAME_HEIGHT), title=title,
                         width=f"{width_mm:g}mm", height=f"{height_mm:g}mm")

@@ -150,6 +150,38 @@ TONE_HATCHING: dict[int, tuple[float, tuple[float, ...]] | None] = {
     6: (6.0, (45.0, -45.0)),
 }
 
+# On screen a tone is a skin colour, not hatching: hatching dense enough for a dark tone reads as a net
+# or a fencing mask (issue 19). The pen still draws TONE_HATCHING, the one way a line can show a tone.
+# One sRGB colour per Table 3.3.4 tone, from very light to very dark skin.
+TONE_COLOURS: dict[int, str] = {
+    1: "#f7dcc8",  # very light or white
+    2: "#ecc3a2",  # light
+    3: "#d4a07a",  # light intermediate
+    4: "#b07a50",  # dark intermediate or olive
+    5: "#7d4f31",  # dark or brown
+    6: "#4b2e20",  # very dark or black
+}
+
+
+# Tones this dark get a light halo under the feature lines, so eyes and lips read on the skin.
+HALO_FROM_TONE = 5
+HALO = "#f4e9df"
+
+
+def feature_layers(features: list[Stroke], tone: int | None, *, width: float, stroke: str = "#000000",
+                   name: str = "") -> list[Layer]:
+    """Feature lines over a skin colour: black, with a light halo below them on the darkest tones."""
+    line = Layer(features, stroke=stroke, width=width, name=name)
+    if tone is None or tone < HALO_FROM_TONE or not features:
+        return [line]
+    return [Layer(features, stroke=HALO, width=width * 2.6, opacity=0.8, name=f"{name}-halo" if name else ""), line]
+
+
+def tone_fill(tone: int | None, face_type: int) -> list[Stroke]:
+    """The closed outline a tone's colour fills on screen (nothing for an unknown tone)."""
+    return [] if tone is None else [outline_polygon(face_type).copy()]
+
+
 # Zones the hatching leaves clear: (cx, cy, rx, ry), fixed so the tone never depends on a feature.
 _CLEAR_ZONES: tuple[tuple[float, float, float, float], ...] = (
     (AXIS_X - 34, 110, 30, 26), (AXIS_X + 34, 110, 30, 26),    # brows and eyes
@@ -673,6 +705,7 @@ def prototype_label(attribute_key: str, code: int | None) -> str:
 
 
 CONTEXT_GREY = "#b4b4b4"
+CONTEXT_STROKE = "#3a3a3a"  # the features drawn over a skin swatch: dark enough to read on any tone
 
 
 def prototype_svg(attribute_key: str, code: int | None, *, size: int = 240, context: bool = True) -> str:
@@ -686,13 +719,24 @@ def prototype_svg(attribute_key: str, code: int | None, *, size: int = 240, cont
     code = _check_code(attribute_key, code)
     view = VIEW_BOXES[attribute_key]
     layers = []
+    if attribute_key == "face_tone":
+        # A skin swatch: the neutral face filled with the tone's colour (the hatching is the pen's).
+        strokes = tone_fill(code, DEFAULT_CODES["face_type"])  # type: ignore[arg-type]
+        layers.append(Layer(strokes, width=1.1, fill=TONE_COLOURS.get(code or 0, "none"), name=attribute_key))
+        strokes = []
     if context:
-        around = [s for key in FEATURE_ORDER if key != attribute_key
+        around = [s for key in FEATURE_ORDER if key not in (attribute_key, "face_tone")
                   for s in feature_strokes(key, None, DEFAULT_CODES["face_type"],
                                            DEFAULT_CODES["special_mark"])]
-        layers.append(Layer(around, stroke=CONTEXT_GREY, width=0.7, name="context"))
-    width = 1.1 if view[2] >= FRAME_WIDTH else 0.8
-    layers.append(Layer(strokes, width=width, name=attribute_key))
+        if attribute_key == "face_tone":
+            layers.extend(feature_layers(around, code, width=0.7, stroke=CONTEXT_STROKE, name="context"))
+        else:
+            layers.append(Layer(around, stroke=CONTEXT_GREY, width=0.7, name="context"))
+    # Close-ups (eyes, brows, nose, lips) are drawn with a bolder line: at 1 unit in a 90-150 unit
+    # view they were thin and pale at the console's card size.
+    width = 1.1 if view[2] >= FRAME_WIDTH else 2.0
+    if strokes:
+        layers.append(Layer(strokes, width=width, name=attribute_key))
     height = int(round(size * view[3] / view[2]))
     return svg_document(layers, view_box=view, title=prototype_label(attribute_key, code),
                         width=f"{int(size)}", height=f"{height}")

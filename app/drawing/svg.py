@@ -22,6 +22,7 @@ class Layer:
     width: float = 0.6          # in viewBox units
     opacity: float = 1.0
     name: str = ""
+    fill: str = "none"          # a closed stroke filled (the skin colour of an on-screen face)
 
 
 def _number(value: float) -> str:
@@ -59,7 +60,7 @@ def svg_document(layers: Sequence[Layer], *, view_box: tuple[float, float, float
             continue
         name = f' id="{escape(layer.name)}"' if layer.name else ""
         lines.append(
-            f'<g{name} fill="none" stroke="{escape(layer.stroke)}" stroke-width="{_number(layer.width)}" '
+            f'<g{name} fill="{escape(layer.fill)}" stroke="{escape(layer.stroke)}" stroke-width="{_number(layer.width)}" '
             f'stroke-opacity="{_number(layer.opacity)}" stroke-linecap="round" stroke-linejoin="round">'
             f'<path d="{d}"/></g>')
     lines.append("</svg>")

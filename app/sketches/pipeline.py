@@ -33,14 +33,17 @@ from app.viewer.scene import record_scene
 MERGE_TOL_MM = 0.3
 SIMPLIFY_TOL_MM = 0.1
 PLAN_SECONDS = 1.0
-SCENE_FPS = 20.0
 # The 3-D view plays the drawing back this many times faster than the arm drew it (a 145 s drawing in
 # about 18 s); its time slider still shows every frame.
 SCENE_SPEED = 8.0
+# Frames a second of the replay: the recording takes SCENE_REPLAY_FPS / SCENE_SPEED frames per second of
+# drawing, so a faster replay is not a heavier one for the browser (or a bigger file).
+SCENE_REPLAY_FPS = 30.0
+SCENE_FPS = SCENE_REPLAY_FPS / SCENE_SPEED  # frames per second of drawing time
 # Where each stage starts on the job's progress bar, by its measured share of a job's time (a description
-# sketch here: planning 1 s, simulation 4.4 s, outputs 0.4 s, the 3-D view 5.4 s of 11.3 s), so the bar
+# sketch here: planning 1 s, simulation 4-5 s, outputs 0.4 s, the 3-D view 2 s of 9 s), so the bar
 # moves with the work instead of jumping from 0 to 88 %.
-STAGE_AT = {"strokes": 0.0, "planning": 0.01, "simulating": 0.10, "outputs": 0.50, "3-D view": 0.53}
+STAGE_AT = {"strokes": 0.0, "planning": 0.01, "simulating": 0.12, "outputs": 0.70, "3-D view": 0.75}
 STAGE_END = 0.99
 
 

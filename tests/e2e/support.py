@@ -64,10 +64,11 @@ class Server:
         return self.tokens[username]
 
 
-def screenshot(page, name: str) -> Path:
+def screenshot(page, name: str, timeout: float = 10_000) -> Path:
+    """A full-page screenshot; pages with the 3-D view (software WebGL) need a longer `timeout`."""
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     path = SCREENSHOTS / f"{name}.png"
-    page.screenshot(path=str(path), full_page=True)
+    page.screenshot(path=str(path), full_page=True, timeout=timeout)
     return path
 
 

@@ -90,7 +90,7 @@ def test_admin_filters_the_audit_trail(page: Page, server: Server) -> None:
     expect(page.locator("table.audit tbody tr").first).to_be_visible()
     # Issue 19 item 8: the filters are choices (action type, user, outcome, dates), not free text.
     page.get_by_label("Action").select_option("auth.login")
-    page.get_by_label("User").select_option("admin")
+    page.get_by_label("User", exact=True).select_option("admin")
     page.get_by_role("button", name="Filter", exact=True).click()
     actions = page.locator("table.audit tbody td:nth-child(3)")
     expect(actions.filter(has_not_text="auth.login")).to_have_count(0)  # waits for the filtered page
@@ -98,7 +98,7 @@ def test_admin_filters_the_audit_trail(page: Page, server: Server) -> None:
     expect(page.locator("table.audit tbody td:nth-child(2)").filter(has_not_text="admin")).to_have_count(0)
     # Readable rows: one line each, no raw JSON.
     page.get_by_label("Action").select_option("")
-    page.get_by_label("User").select_option("")
+    page.get_by_label("User", exact=True).select_option("")
     page.get_by_role("button", name="Filter", exact=True).click()
     expect(page.locator("table.audit tbody tr").first).to_be_visible()
     details = page.locator("table.audit td.detail").all_inner_texts()

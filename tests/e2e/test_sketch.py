@@ -43,11 +43,11 @@ def test_sketch_from_a_statement_runs_to_done(page: Page, server: Server) -> Non
     running = status.inner_text()
     assert running.startswith("Drawing") and "running" not in running, running  # not "running starting"
     expect(status).to_have_text("Done", timeout=150_000)  # not "done done"
-    screenshot(page, "sketch-done")
+    screenshot(page, "sketch-done", timeout=60_000)
     page.set_viewport_size({"width": 390, "height": 844})
-    screenshot(page, "sketch-done-phone")
+    screenshot(page, "sketch-done-phone", timeout=60_000)
     page.set_viewport_size({"width": 1366, "height": 900})
-    screenshot(page, "sketch-done-1366")
+    screenshot(page, "sketch-done-1366", timeout=60_000)
 
     # The progress moved with the work: several steps, none from 0 to most of the way at once.
     progress = [p for st, p in seen if st == "running"]
@@ -93,7 +93,7 @@ def test_sketch_from_an_uploaded_photo(page: Page, server: Server) -> None:
     expect(page.get_by_text("Drawn from an uploaded photo.")).to_be_visible()
     expect(page.locator(".sketch-status .badge")).to_have_text("Done", timeout=150_000)
     expect(page.get_by_role("img", name="The drawing the simulated NAO arm made with its pen")).to_be_visible()
-    screenshot(page, "sketch-photo-done")
+    screenshot(page, "sketch-photo-done", timeout=60_000)
 
 
 def test_a_photo_without_a_face_fails_with_a_reason(page: Page, server: Server) -> None:

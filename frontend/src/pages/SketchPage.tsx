@@ -1,9 +1,38 @@
 // A sketch job: progress while the simulated NAO arm draws, then the composite, the drawing, its
 // figures and the recorded 3-D view.
 import { useEffect, useState } from "react";
+import { call } from "../api";
+import { getCase } from "../client/sdk.gen";
 import { cancelSketch, getSketch, type SketchOut, sketchFile } from "../sketches";
 import { Link } from "../router";
-import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap } from "../ui";
+import { ErrorMessage, formatDate, Loading, PageTitle, TableWrap, useAsync } from "../ui";
+
+/** The job's state in words: one status, and while it runs the stage it is at ("done done" no more). */
+const STATUS_WORDS: Record<string, string> = {
+  queued: "Waiting for a worker",
+  running: "Drawing",
+  done: "Done",
+  failed: "Failed",
+  cancelled: "Cancelled",
+};
+const STAGE_WORDS: Record<string, string> = {
+  queued: "",
+  starting: "starting",
+  strokes: "building the strokes",
+  planning: "planning the pen's path",
+  simulating: "simulating the arm drawing",
+  outputs: "writing the drawing",
+  "3-D view": "recording the 3-D view",
+  retrying: "waiting to try again",
+  requeued: "waiting to try again",
+};
+
+export function statusLine(job: Pick<SketchOut, "status" | "stage">): string {
+  const status = STATUS_WORDS[job.status] ?? job.status;
+  const active = job.status === "queued" || job.status === "running";
+  const stage = job.stage && active && job.stage !== job.status ? STAGE_WORDS[job.stage] ?? job.stage : "";
+  return stage ? `${status}: ${stage}` : status;
+}
 
 const POLL_MS = 1000;
 const UNITS: Record<string, string> = { mm: "mm", _s: "s", _deg: "°", _rad: "rad" };
@@ -41,6 +70,9 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
     };
   }, [sketchId]);
 
+  const caseId = job?.case_id ?? null;
+  const theCase = useAsync(() => (caseId ? call(getCase({ path: { case_id: caseId } })) : Promise.resolve(null)), [caseId]);
+
   if (!job) return error ? <ErrorMessage error={error} title="The sketch could not be read" /> : <Loading what="the sketch" />;
 
   const active = job.status === "queued" || job.status === "running";
@@ -64,7 +96,7 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
         {job.case_id ? (
           <>
             {" "}
-            › <Link href={`/cases/${job.case_id}`}>case {job.case_id}</Link>
+            › <Link href={`/cases/${job.case_id}`}>{theCase.data?.reference ?? "the case"}</Link>
           </>
         ) : null}{" "}
         › sketch {String(job.id)}
@@ -72,7 +104,9 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
       <PageTitle>{`Sketch ${job.id}`}</PageTitle>
       <div className="card sketch-status">
         <p>
-          <span className={`badge ${job.status}`}>{job.status}</span> {job.stage ? <span>{job.stage}</span> : null}{" "}
+          <span className={`badge ${job.status}`} data-status={job.status}>
+            {statusLine(job)}
+          </span>{" "}
           {job.created_at ? <span className="muted">started {formatDate(job.created_at)}</span> : null}
         </p>
         <p className="muted">
@@ -127,13 +161,16 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
               </figure>
             ) : null}
           </div>
-          <Metrics metrics={job.metrics} />
           {has("scene.html") ? (
             <>
               <h2>3-D view of the arm drawing</h2>
+              <p className="muted">
+                {replayNote(job.metrics)}
+              </p>
               <iframe className="scene" src={sketchFile(job.id, "scene.html")} title="Recorded 3-D view of the simulated NAO arm drawing the sketch (play button and time slider inside)" />
             </>
           ) : null}
+          <Metrics metrics={job.metrics} />
           <h2>Files</h2>
           <ul className="files">
             {["trajectory.json", "drawing.png", "drawing.svg", "composite.svg", "strokes.svg"].filter(has).map((name) => (
@@ -153,11 +190,22 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
 
 const CONTRACT_FIRST = ["strokes", "pen_down_mm", "pen_up_mm", "ik_max_error_mm", "trace_mean_error_mm", "trace_max_error_mm", "draw_time_s"];
 
+function replayNote(metrics?: Record<string, unknown>): string {
+  const speed = Number(metrics?.replay_speed);
+  const drawn = Number(metrics?.draw_time_s);
+  const took = Number.isFinite(drawn) ? ` (the arm took ${Math.round(drawn)} s to draw it)` : "";
+  return Number.isFinite(speed) && speed > 1
+    ? `Played back ${speed}× faster than the arm drew${took}; the time slider reaches every moment.`
+    : `Played back in real time${took}.`;
+}
+
+/** The figures of the drawing: the seven that say how well it went, the rest (robotics detail) folded away. */
 function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
   if (!metrics || !Object.keys(metrics).length) return null;
   const keys = Object.keys(metrics).sort((a, b) => rank(a) - rank(b));
-  const simple = keys.filter((k) => typeof metrics[k] !== "object" || metrics[k] === null);
-  const nested = keys.filter((k) => !simple.includes(k));
+  const main = keys.filter((k) => CONTRACT_FIRST.includes(k));
+  const simple = keys.filter((k) => !main.includes(k) && (typeof metrics[k] !== "object" || metrics[k] === null));
+  const nested = keys.filter((k) => !main.includes(k) && !simple.includes(k));
   return (
     <div className="card">
       <h2>Figures</h2>
@@ -165,7 +213,7 @@ function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
         <table className="metrics">
           <caption className="sr-only">Figures of the simulated drawing</caption>
           <tbody>
-            {simple.map((k) => (
+            {main.map((k) => (
               <tr key={k}>
                 <th scope="row">{k.replace(/_/g, " ")}</th>
                 <td>{metricText(k, metrics[k])}</td>
@@ -174,12 +222,28 @@ function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
           </tbody>
         </table>
       </TableWrap>
-      {nested.map((k) => (
-        <details key={k}>
-          <summary>{k.replace(/_/g, " ")}</summary>
-          <Nested value={metrics[k]} />
+      {simple.length || nested.length ? (
+        <details className="more-figures">
+          <summary>Details: {simple.length + nested.length} more figures of the simulation</summary>
+          <table className="metrics">
+            <caption className="sr-only">More figures of the simulated drawing</caption>
+            <tbody>
+              {simple.map((k) => (
+                <tr key={k}>
+                  <th scope="row">{k.replace(/_/g, " ")}</th>
+                  <td>{metricText(k, metrics[k])}</td>
+                </tr>
+              ))}
+            </tbody>
+          </table>
+          {nested.map((k) => (
+            <details key={k}>
+              <summary>{k.replace(/_/g, " ")}</summary>
+              <Nested value={metrics[k]} />
+            </details>
+          ))}
         </details>
-      ))}
+      ) : null}
     </div>
   );
 }
