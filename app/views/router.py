@@ -4,6 +4,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, BackgroundTasks, Depends, Query, Request, Response
 
+from app.audit.service import record
 from app.auth.deps import Analyst
 from app.common.attributes import Condition
 from app.common.bodies import CSV_BODY, csv_body
@@ -45,13 +46,16 @@ def import_views(principal: Analyst, request: Request, body: Annotated[bytes, De
 
 
 @router.get("", response_model=ViewPage, operation_id="list_views", responses=responses())
-def list_views(session: SessionDep, _: Analyst,
+def list_views(session: SessionDep, principal: Analyst,
                person_external_id: Annotated[Text | None, Query(max_length=64)] = None,
                condition: Condition | None = None,
                offset: Annotated[int, Query(ge=0, le=MAX_ID)] = 0,
                limit: Annotated[int, Query(ge=1, le=500)] = 50) -> ViewPage:
+    """Training views (witness descriptions of known persons), of one person when given. Audited."""
     rows, total = service.page(session, person_external_id=person_external_id, condition=condition,
                                offset=offset, limit=limit)
+    record(session, principal.actor, "view.list", object_type="view",
+           detail={"person_external_id": person_external_id, "condition": condition, "returned": len(rows)})
     return ViewPage(items=[service.to_out(v, e) for v, e in rows], total=total, offset=offset, limit=limit)
 
 

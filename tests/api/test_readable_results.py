@@ -162,3 +162,25 @@ def test_a_short_csv_row_does_not_hide_other_cell_errors(client, analyst):
     assert response.status_code == 422
     assert [(e["row"], e["column"]) for e in response.json()["errors"]] == [
         (1, None), (2, "nose"), (2, "person_external_id")]
+
+
+def test_record_page_parts_are_role_limited_and_audited(client, analyst, officer, db):
+    assert post_csv(client, analyst, RECORDS).status_code == 200
+    assert post_csv(client, analyst, VIEWS, path="/api/views/import").status_code == 200
+    r3 = next(p for p in client.get("/api/persons", headers=analyst).json()["items"] if p["external_id"] == "R-3")
+    pid = r3["id"]
+    assert client.patch(f"/api/persons/{pid}", headers=analyst, json={"notes": "n", "reason": "checked"}).status_code == 200
+    record = client.get(f"/api/persons/{pid}", headers=officer).json()
+    assert record["eye_shape"] == 5 and record["age"] == 31 and record["version"] == 2
+    assert client.get(f"/api/persons/{pid}/composite.svg", headers=officer).text.lstrip().startswith("<")
+    assert client.get(f"/api/persons/{pid}/appearances", headers=officer).status_code == 200
+    # History and training views are an analyst's (an officer's page shows what the role allows).
+    assert client.get(f"/api/persons/{pid}/history", headers=officer).status_code == 403
+    assert client.get("/api/views?person_external_id=R-3", headers=officer).status_code == 403
+    history = client.get(f"/api/persons/{pid}/history", headers=analyst).json()
+    assert [(h["version"], h["reason"]) for h in history][-1] == (2, "checked") and len(history) == 2
+    views = client.get("/api/views?person_external_id=R-3", headers=analyst).json()
+    assert views["total"] == 2 and all(v["description"]["eye_shape"] == 4 for v in views["items"])
+    for action in ("person.view", "person.composite_view", "person.appearances", "person.history", "view.list"):
+        assert _events(db, action), action
+    assert _events(db, "view.list")[-1].detail["person_external_id"] == "R-3"
