@@ -376,20 +376,23 @@ def normalize_value(key: str, value: object, *, exact: bool = False) -> int | st
         if text not in GENDER.values:
             raise VocabularyError(key, value)
         return text
+    # An age or height a witness gave may also be a range: the message says so (a record's may not).
+    message = (f"{key}: {value!r} is not allowed; allowed: {range_text(key)}"
+               if key in RANGE_KEYS and not exact else None)
     if isinstance(value, bool):
-        raise VocabularyError(key, value)
+        raise VocabularyError(key, value, message)
     try:
         number = float(str(value).strip()) if isinstance(value, str) else float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise VocabularyError(key, value) from None
+        raise VocabularyError(key, value, message) from None
     if number != number:  # NaN
-        raise VocabularyError(key, value)
+        raise VocabularyError(key, value, message)
     if attribute.values:
         if not number.is_integer() or int(number) not in attribute.values:
             raise VocabularyError(key, value)
         return int(number)
     if not attribute.minimum <= number <= attribute.maximum:  # type: ignore[operator]
-        raise VocabularyError(key, value)
+        raise VocabularyError(key, value, message)
     if attribute is AGE:
         return int(round(number))
     return round(number, 2)  # type: ignore[return-value]

@@ -111,6 +111,7 @@ class RoughSetMethod(Method):
         self._class_ids = np.zeros(0, np.int64)
         self.training_size = 0
         self._fit_called = False
+        self._unrankable: tuple[Gallery, np.ndarray] | None = None
 
     @property
     def fitted(self) -> bool:
@@ -121,6 +122,7 @@ class RoughSetMethod(Method):
         from app.roughset import RoughSetClassifier
 
         self._fit_called = True
+        self._unrankable = None
         self.training_size = len(views)
         if len(views) == 0:
             self._classifier = None
@@ -138,9 +140,12 @@ class RoughSetMethod(Method):
         return self._classifier
 
     def unrankable(self, gallery: Gallery) -> tuple[np.ndarray, str]:
-        """Persons with no training view are no class of the rough-set model: it cannot rank them."""
-        return (np.setdiff1d(gallery.ids, self._class_ids),
-                "no stored witness descriptions of this person, so the learned rules cannot rank them")
+        """Persons with no training view are no class of the rough-set model: it cannot rank them. Kept
+        per gallery (a gallery is never changed, only replaced): a million ids are not compared per search."""
+        cached = self._unrankable
+        if cached is None or cached[0] is not gallery:
+            cached = self._unrankable = (gallery, np.setdiff1d(gallery.ids, self._class_ids))
+        return cached[1], "no stored witness descriptions of this person, so the learned rules cannot rank them"
 
     @property
     def report(self) -> dict[str, Any]:
