@@ -69,6 +69,25 @@ export function checkVocabulary(data: unknown): Vocabulary {
   } as Vocabulary;
 }
 
+/**
+ * Words a witness understands, where the thesis's names are its own (a nose "Monroe", "Sean Penn"; a mark
+ * in "quadrant 2"). The API keeps the thesis's codes and labels; only the console's wording changes.
+ */
+const WITNESS_WORDS: Record<string, Record<string, string>> = {
+  nose: {
+    "2": "Small, with a turned-up tip",
+    "8": "Long, with a bump near the top",
+  },
+};
+
+/** How the console names one coded value: the witness's words, else the API's label. */
+export function wordsFor(key: string, code: Code, label: string): string {
+  const own = WITNESS_WORDS[key]?.[String(code)];
+  if (own) return own;
+  // "Mole, quadrant 2 (upper right)" -> "Mole, upper right of the face"
+  return label.replace(/,?\s*quadrant \d+ \(([^)]+)\)/i, ", $1 of the face");
+}
+
 export function attributeOf(vocabulary: Vocabulary, key: string): Attribute {
   const found = vocabulary.attributes.find((a) => a.key === key);
   if (!found) throw new Error(`The vocabulary has no attribute ${key}`);
@@ -118,7 +137,7 @@ export function choicesFor(vocabulary: Vocabulary, pictures: Pictures, attribute
   return attribute.values.map((v, i) => ({
     number: numeric ? Number(v.code) : i + 1,
     value: v.code,
-    label: v.label,
+    label: wordsFor(attribute.key, v.code, v.label),
     picture: pictures[attribute.key]?.[String(v.code)],
   }));
 }
@@ -168,15 +187,17 @@ export function valueLabel(vocabulary: Vocabulary, key: string, value: unknown):
   }
   const found = attribute.values.find((v) => String(v.code) === String(value));
   if (!found) return String(value);
-  return typeof found.code === "number" ? `${found.label} (${found.code})` : found.label;
+  const words = wordsFor(key, found.code, found.label);
+  return typeof found.code === "number" ? `${words} (${found.code})` : words;
 }
 
-/** A range as said: "31-35 years"; a height range also in the thesis's feet when it is one of its bands. */
+/** A range as said: "31-35 years"; a height band as the witness said it, in feet, with its centimetres. */
 export function rangeLabel(vocabulary: Vocabulary, attribute: Attribute, range: Range): string {
   const unit = attribute.unit ?? "";
   const band = bandsOf(vocabulary, attribute).find((b) => saidKey(bandRange(attribute, b)) === saidKey(range));
   const plain = `${range.from}-${range.to} ${unit}`.trim();
-  return band && attribute.unit === "cm" ? `${plain} (${band.label})` : plain;
+  if (band && attribute.unit === "cm") return `${band.said ?? band.label} (${plain})`;
+  return band?.said ?? plain;
 }
 
 export function labelOf(vocabulary: Vocabulary, key: string): string {

@@ -438,3 +438,62 @@ def test_digits_typed_after_a_click_on_blank_space_still_answer(page: Page, serv
     page.keyboard.press("Enter")
     expect(page.locator("h2.question")).to_contain_text("Age")
     assert draft_when(server, case_id, lambda d: "gender" in d["answers"])["answers"]["gender"]["number"] == 2
+
+
+def test_pictures_read_as_skin_and_choices_in_a_witness_s_words(page: Page, server: Server, vocabulary: dict) -> None:
+    """Issue 19 item 7: hatched tones (a net on a dark face), tiny pale eyes, "Monroe", "quadrant 2"."""
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    page.set_viewport_size({"width": 1366, "height": 900})
+    start_dialogue(page, case_id)
+    through_opening_steps(page)
+    for key in vocabulary["dialogue_order"]:
+        attribute = next(a for a in vocabulary["attributes"] if a["key"] == key)
+        expect(page.locator("h2.question")).to_contain_text(attribute["label"])
+        step = page.locator(".step")
+        if key == "age":
+            expect(step).not_to_contain_text("Table")
+            screenshot(page, "dialogue-age-1366")
+        if key == "face_tone":
+            # Skin swatches: each tone's picture is a face filled with a skin colour, darker tone by tone.
+            fills = []
+            for img in page.locator("label.choice img").all():
+                svg = page.request.get(img.get_attribute("src") or "").text()
+                found = re.search(r'<g id="face_tone" fill="(#[0-9a-f]{6})"', svg)
+                assert found, svg[:400]
+                fills.append(sum(int(found.group(1)[i:i + 2], 16) for i in (1, 3, 5)))
+            assert fills == sorted(fills, reverse=True) and len(fills) == 6, fills
+            screenshot(page, "dialogue-face-tone-1366")
+            page.set_viewport_size({"width": 390, "height": 844})
+            screenshot(page, "dialogue-face-tone-phone")
+            page.set_viewport_size({"width": 1366, "height": 900})
+        if key == "eye_shape":
+            box = page.locator("label.choice img").first.bounding_box()
+            assert box and box["width"] >= 110 and box["height"] < box["width"], box  # a wide close-up, not a stamp
+            screenshot(page, "dialogue-eyes-1366")
+        if key == "nose":
+            text = step.inner_text()
+            assert "Monroe" not in text and "Sean Penn" not in text, text
+            expect(page.get_by_role("radio", name="2: Small, with a turned-up tip")).to_have_count(1)
+        if key == "special_mark":
+            text = step.inner_text()
+            assert "quadrant" not in text.lower(), text
+            expect(page.get_by_role("radio", name=re.compile("^6: Cut, upper right"))).to_have_count(1)
+            screenshot(page, "dialogue-special-mark-1366")
+            page.set_viewport_size({"width": 390, "height": 844})
+            screenshot(page, "dialogue-special-mark-phone")
+            page.set_viewport_size({"width": 1366, "height": 900})
+        low, _ = number_range(vocabulary, key)
+        page.keyboard.type(say_for(vocabulary, key, low + 1))
+        page.keyboard.press("Enter")
+    expect(page.locator("h2.question")).to_have_text("Review the statement")
+    composite = page.get_by_role("img", name="Composite face built from the answers above")
+    expect(composite).to_be_visible()
+    screenshot(page, "dialogue-review-1366")
+    page.set_viewport_size({"width": 390, "height": 844})
+    screenshot(page, "dialogue-review-phone")
+    # The review's Change buttons stay on a phone's screen (they were cut off at 390 px).
+    for button in page.locator("table.review").get_by_role("button", name=re.compile("^Change")).all():
+        b = button.bounding_box()
+        assert b and b["x"] >= 0 and b["x"] + b["width"] <= 390, b
+    assert page.evaluate("() => document.documentElement.scrollWidth") <= 390

@@ -196,7 +196,7 @@ export function AttributeStep({ attribute, choices, position, total, answer, onA
         {interval ? <small>range </small> : null}
         {choice.number}
       </span>
-      {choice.picture ? <img src={choice.picture} alt="" width={160} height={208} /> : null}
+      {choice.picture ? <img src={choice.picture} alt="" width={150} className={`picture-${attribute.key}`} /> : null}
       <span className="label">
         <span className="sr-only">{interval ? `Range ${choice.number}` : choice.number}: </span>
         {label}
@@ -312,12 +312,12 @@ function MarkGrid({ choices, card }: { choices: Choice[]; card: (c: Choice, labe
   const kinds = [...new Map(marks.map((m) => [m.kind, m.kind_label])).entries()];
   const quadrants = vocabulary.quadrants.length
     ? vocabulary.quadrants
-    : [...new Set(marks.map((m) => m.quadrant))].map((q) => ({ quadrant: q, label: `quadrant ${q}` }));
+    : [...new Set(marks.map((m) => m.quadrant))].map((q) => ({ quadrant: q, label: `part ${q} of the face` }));
   return (
     <>
       <div className="grid">{others.map((c) => card(c))}</div>
       <table className="mark-grid">
-        <caption className="sr-only">Marks by place on the face and kind</caption>
+        <caption>Where on the face, as you look at the picture, and what kind of mark</caption>
         <thead>
           <tr>
             <td />
@@ -332,7 +332,7 @@ function MarkGrid({ choices, card }: { choices: Choice[]; card: (c: Choice, labe
           {quadrants.map((q) => (
             <tr key={q.quadrant}>
               <th scope="row">
-                {q.label} <span className="muted">(quadrant {q.quadrant})</span>
+                {q.label}
               </th>
               {kinds.map(([kind, kindLabel]) => {
                 const mark = marks.find((m) => m.quadrant === q.quadrant && m.kind === kind);

@@ -107,7 +107,7 @@ export function AuditPage() {
       <FilterForm label="Filter the audit trail" onFilter={apply} onClear={clear}>
         <label>
           Action
-          <select value={filters.action ?? ""} onChange={(e) => set("action", e.target.value)}>
+          <select aria-label="Action" value={filters.action ?? ""} onChange={(e) => set("action", e.target.value)}>
             <option value="">any action</option>
             {AUDIT_ACTIONS.map(([code, words]) => (
               <option key={code} value={code}>
@@ -118,7 +118,7 @@ export function AuditPage() {
         </label>
         <label>
           User
-          <select value={filters.username ?? ""} onChange={(e) => set("username", e.target.value)}>
+          <select aria-label="User" value={filters.username ?? ""} onChange={(e) => set("username", e.target.value)}>
             <option value="">anyone</option>
             {(users.data ?? []).map((u) => (
               <option key={u.username} value={u.username}>
@@ -129,7 +129,7 @@ export function AuditPage() {
         </label>
         <label>
           Outcome
-          <select value={filters.outcome ?? ""} onChange={(e) => set("outcome", e.target.value)}>
+          <select aria-label="Outcome" value={filters.outcome ?? ""} onChange={(e) => set("outcome", e.target.value)}>
             <option value="">any outcome</option>
             {OUTCOMES.map((o) => (
               <option key={o} value={o}>
@@ -140,7 +140,7 @@ export function AuditPage() {
         </label>
         <label>
           Object type
-          <select value={filters.object_type ?? ""} onChange={(e) => set("object_type", e.target.value)}>
+          <select aria-label="Object type" value={filters.object_type ?? ""} onChange={(e) => set("object_type", e.target.value)}>
             <option value="">any</option>
             {["case", "statement", "person", "search", "view", "sketch", "user"].map((o) => (
               <option key={o} value={o}>

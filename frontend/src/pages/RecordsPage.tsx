@@ -8,7 +8,7 @@ import { CsvImport } from "../CsvImport";
 import { useSession } from "../session";
 import { Link } from "../router";
 import { DataTable, ErrorMessage, FilterForm, FormButtons, formatDate, Loaded, Pager, PageTitle, ToggleButton, useAsync, useFilters } from "../ui";
-import { type Attribute, dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
+import { type Attribute, dialogueAttributes, useVocabulary, valueLabel, wordsFor } from "../vocabulary";
 
 const PAGE = 25;
 type Filters = Record<string, string>;
@@ -147,7 +147,7 @@ function ValueSelect({ attribute, empty, value, onChange }: { attribute: Attribu
       {attribute.values.map((v) => (
         <option key={String(v.code)} value={String(v.code)}>
           {typeof v.code === "number" ? `${v.code}: ` : ""}
-          {v.label}
+          {wordsFor(attribute.key, v.code, v.label)}
         </option>
       ))}
     </select>

@@ -392,6 +392,8 @@ function SketchButton({ caseId, statement, description }: { caseId: number; stat
 interface GridCell {
   key: string;
   label: string;
+  said?: unknown[];
+  record?: unknown;
   said_text: string;
   record_text: string;
   verdict: "agrees" | "disagrees" | "not_compared";
@@ -408,6 +410,12 @@ interface ReadableOut {
   weight_rule?: string;
   unranked?: { person_id: number; external_id: string; reason: string }[];
   unranked_total?: number;
+}
+
+/** "a result carries … score (relative_score >= 0.1)" -> "A result carries … score." (the field name is for experts) */
+function sentence(text: string): string {
+  const plain = text.replace(/\s*\([^)]*\)\s*$/, "").trim();
+  return plain ? `${plain[0].toUpperCase()}${plain.slice(1)}${plain.endsWith(".") ? "" : "."}` : "";
 }
 
 /** How a result's score reads: against the top result's, and ties said as ties. */
@@ -458,7 +466,7 @@ export function Results({ result, page, pageSize, setPage, refined, methodLabel 
       </h2>
       <p className="result-summary">
         Ranked by <strong>{methodLabel ?? result.method}</strong>.{" "}
-        {extra.weight_rule ? <span>{extra.weight_rule}. </span> : null}
+        {extra.weight_rule ? <span>{sentence(extra.weight_rule)} </span> : null}
         {topTies > 1 ? <strong>{topTies} records share the top score: the method cannot tell them apart. </strong> : null}
       </p>
       <p className="disclaimer" role="note">
@@ -540,33 +548,48 @@ const VERDICT_WORDS: Record<GridCell["verdict"], string> = { agrees: "agrees", d
 
 /** Each answer as said beside the record's value, with whether they agree. */
 function MatchGrid({ grid, externalId }: { grid: GridCell[]; externalId: string }) {
+  const { vocabulary } = useVocabulary();
+  // The console's own words for a value (a nose "Small, with a turned-up tip", not "Monroe"), from the
+  // raw answers; the API's texts where it sent none.
+  const said = (c: GridCell) =>
+    Array.isArray(c.said) ? c.said.map((v) => (v === null || v === undefined ? "–" : valueLabel(vocabulary, c.key, v))).join("; ") : c.said_text;
+  const record = (c: GridCell) => ("record" in c ? (c.record === null || c.record === undefined ? "" : valueLabel(vocabulary, c.key, c.record)) : c.record_text);
+  // Two half-tables side by side on a wide screen (five attributes each), one under the other on a phone.
+  const half = Math.ceil(grid.length / 2);
   return (
-    <table className="match-grid">
-      <caption className="sr-only">Answers beside record {externalId}</caption>
-      <thead>
-        <tr>
-          <th scope="col">Attribute</th>
-          <th scope="col">Witness said</th>
-          <th scope="col">Record</th>
-          <th scope="col">
-            <span className="sr-only">Comparison</span>
-          </th>
-        </tr>
-      </thead>
-      <tbody>
-        {grid.map((c) => (
-          <tr key={c.key} className={c.verdict} data-attribute={c.key}>
-            <th scope="row">{c.label}</th>
-            <td>{c.said_text || <span className="muted">–</span>}</td>
-            <td>{c.record_text || <span className="muted">unknown</span>}</td>
-            <td className="verdict">
-              <span aria-hidden="true">{c.verdict === "agrees" ? "✓ " : c.verdict === "disagrees" ? "✗ " : "– "}</span>
-              {VERDICT_WORDS[c.verdict]}
-            </td>
-          </tr>
-        ))}
-      </tbody>
-    </table>
+    <div className="match-grids">
+      {[grid.slice(0, half), grid.slice(half)].map((part, i) => (
+        <table className="match-grid" key={i}>
+          <caption className="sr-only">
+            Answers beside record {externalId}
+            {i ? ", continued" : ""}
+          </caption>
+          <thead>
+            <tr>
+              <th scope="col">Attribute</th>
+              <th scope="col">Witness said</th>
+              <th scope="col">Record</th>
+              <th scope="col">
+                <span className="sr-only">Comparison</span>
+              </th>
+            </tr>
+          </thead>
+          <tbody>
+            {part.map((c) => (
+              <tr key={c.key} className={c.verdict} data-attribute={c.key}>
+                <th scope="row">{c.label}</th>
+                <td>{said(c) || <span className="muted">–</span>}</td>
+                <td>{record(c) || <span className="muted">unknown</span>}</td>
+                <td className="verdict">
+                  <span aria-hidden="true">{c.verdict === "agrees" ? "✓ " : c.verdict === "disagrees" ? "✗ " : "– "}</span>
+                  {VERDICT_WORDS[c.verdict]}
+                </td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
+      ))}
+    </div>
   );
 }
 

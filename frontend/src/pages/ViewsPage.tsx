@@ -4,7 +4,8 @@ import { call } from "../api";
 import { deleteView, importViews, listViews } from "../client/sdk.gen";
 import type { ViewCreate } from "../client/types.gen";
 import { CsvImport } from "../CsvImport";
-import { DataTable, FilterForm, formatDate, Loaded, Pager, PageTitle, ToggleButton, useAsync, useFilters } from "../ui";
+import { Link } from "../router";
+import { DataTable, FilterForm, Loaded, Pager, PageTitle, ToggleButton, useAsync, useFilters } from "../ui";
 import { dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 
 const PAGE = 25;
@@ -85,17 +86,20 @@ export function ViewsPage() {
             <DataTable
               label="Training views"
               caption="Training views"
+              className="views"
               columns={["Person", "Condition", "Witness", ...attributes.map((a) => a.label), "Added", <span className="sr-only">Actions</span>]}
             >
               {data.items.map((v) => (
                 <tr key={v.id}>
-                  <th scope="row">{v.person_external_id}</th>
+                  <th scope="row">
+                    <Link href={`/records/${v.person_id}`}>{v.person_external_id}</Link>
+                  </th>
                   <td>{v.condition}</td>
                   <td>{v.witness}</td>
                   {attributes.map((a) => (
                     <td key={a.key}>{valueLabel(vocabulary, a.key, v.description[a.key])}</td>
                   ))}
-                  <td>{formatDate(v.created_at)}</td>
+                  <td>{new Date(v.created_at).toLocaleDateString()}</td>
                   <td>
                     <button type="button" onClick={() => void remove(v.id)} aria-label={`Delete view ${v.id} of ${v.person_external_id}`}>
                       Delete
