@@ -174,7 +174,8 @@ def feature_layers(features: list[Stroke], tone: int | None, *, width: float, st
     line = Layer(features, stroke=stroke, width=width, name=name)
     if tone is None or tone < HALO_FROM_TONE or not features:
         return [line]
-    return [Layer(features, stroke=HALO, width=width * 2.6, opacity=0.8, name=f"{name}-halo" if name else ""), line]
+    halo = Layer(features, stroke=HALO, width=width * 2.6, opacity=0.8, name=f"{name}-halo" if name else "")
+    return [halo, line]
 
 
 def tone_fill(tone: int | None, face_type: int) -> list[Stroke]:

@@ -60,7 +60,8 @@ def svg_document(layers: Sequence[Layer], *, view_box: tuple[float, float, float
             continue
         name = f' id="{escape(layer.name)}"' if layer.name else ""
         lines.append(
-            f'<g{name} fill="{escape(layer.fill)}" stroke="{escape(layer.stroke)}" stroke-width="{_number(layer.width)}" '
+            f'<g{name} fill="{escape(layer.fill)}" stroke="{escape(layer.stroke)}" '
+            f'stroke-width="{_number(layer.width)}" '
             f'stroke-opacity="{_number(layer.opacity)}" stroke-linecap="round" stroke-linejoin="round">'
             f'<path d="{d}"/></g>')
     lines.append("</svg>")

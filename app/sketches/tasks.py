@@ -105,7 +105,8 @@ class Heartbeat:
     def update(self, progress: float, stage: str) -> None:
         moved = stage != self.stage
         self.progress, self.stage = max(self.progress, min(progress, 0.99)), stage
-        if (moved or self.progress - self._written >= PROGRESS_STEP) and time.monotonic() - self._written_at >= 0.5:
+        stepped = moved or self.progress - self._written >= PROGRESS_STEP
+        if stepped and time.monotonic() - self._written_at >= 0.5:
             self._wake.set()
 
     def beat(self) -> None:

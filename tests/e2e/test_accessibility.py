@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from datetime import UTC, datetime
 
 import pytest
@@ -75,6 +76,13 @@ def test_officer_screens_have_no_serious_axe_violations(page: Page, server: Serv
     expect(page.locator("table.mark-grid")).to_be_visible()
     check(page, axe_source, "dialogue-special-mark", found)
 
+    draft_at(server, case_id, "age", answers_for({"gender": "F"}, vocabulary))
+    page.reload()
+    page.get_by_label("Age said by the witness").fill("17")
+    page.keyboard.press("Enter")
+    expect(page.get_by_role("group", name=re.compile("Which did the witness mean"))).to_be_visible()
+    check(page, axe_source, "dialogue-age-asked-back", found)
+
     draft_at(server, case_id, "review", answers_for(S1, vocabulary))
     page.reload()
     expect(page.get_by_role("button", name="Submit the statement")).to_be_visible()
@@ -86,6 +94,12 @@ def test_officer_screens_have_no_serious_axe_violations(page: Page, server: Serv
         page.get_by_role("button", name="Search", exact=True).click()
         expect(page.locator("ol.matches > li").first).to_be_visible(timeout=30_000)
         check(page, axe_source, "search-results", found)
+        page.get_by_label("Show the method's internals (for experts)").check()
+        check(page, axe_source, "search-results-expert", found)
+        page.locator("ol.matches > li").first.get_by_role("heading").get_by_role("link").click()
+        expect(page.get_by_role("heading", name=re.compile("^Record "))).to_be_visible()
+        expect(page.get_by_role("heading", name="Searches and cases")).to_be_visible()
+        check(page, axe_source, "record-page", found)
 
     assert not found, f"serious/critical axe violations: {found}"
 

@@ -351,7 +351,8 @@ def test_an_age_typed_is_an_age_and_a_range_is_picked_as_a_range(page: Page, ser
     # A small number is no height: offered back as the range it may be; "range 3" is a range at once.
     page.keyboard.type("5")
     page.keyboard.press("Enter")
-    expect(robot_says(page)).to_contain_text("I heard 5, which is not a height in centimetres from 120 to 230. Did you mean range 5")
+    expect(robot_says(page)).to_contain_text(
+        "I heard 5, which is not a height in centimetres from 120 to 230. Did you mean range 5")
     expect(page.locator("h2.question")).to_contain_text("Height")
     page.keyboard.type("range 3")
     page.keyboard.press("Enter")

@@ -103,7 +103,8 @@ def test_admin_filters_the_audit_trail(page: Page, server: Server) -> None:
     expect(page.locator("table.audit tbody tr").first).to_be_visible()
     details = page.locator("table.audit td.detail").all_inner_texts()
     assert details and not any("{" in d or '"' in d for d in details), details
-    heights = page.eval_on_selector_all("table.audit tbody tr", "rows => rows.map(r => r.getBoundingClientRect().height)")
+    heights = page.eval_on_selector_all("table.audit tbody tr",
+                                        "rows => rows.map(r => r.getBoundingClientRect().height)")
     assert max(heights) < 80, heights
     page.get_by_role("button", name="Check the hash chain").click()
     expect(page.get_by_text("The chain is intact")).to_be_visible()
@@ -125,7 +126,7 @@ def test_training_views_import_and_list(page: Page, server: Server) -> None:
     row = page.locator("tbody tr", has_text=witness)
     expect(row).to_have_count(1)
     expect(row).to_contain_text("forensic")
-    expect(row.locator("td").nth(7)).to_have_text("unknown")  # the empty eye_shape cell (after condition, witness)
+    expect(row.locator("td").nth(6)).to_have_text("unknown")  # the empty eye_shape cell (after witness, condition)
 
 
 def test_wrong_password_says_so_and_sign_out_ends_the_session(page: Page, server: Server) -> None:

@@ -40,7 +40,8 @@ def test_search_shows_possible_matches_with_explanations(page: Page, server: Ser
     expect(grid.locator("tr[data-attribute=face_type]")).to_contain_text("agrees")
     expect(grid.locator("tr[data-attribute=age] td").first).to_have_text("33 years")
     expect(grid.locator("tr.disagrees")).to_have_count(0)
-    expect(results.get_by_role("heading", level=2)).to_contain_text(re.compile(r"\d+ possible match(es)? carr(y|ies) real weight \(of \d+ listed\)"))
+    expect(results.get_by_role("heading", level=2)).to_contain_text(
+        re.compile(r"\d+ possible match(es)? carr(y|ies) real weight \(of \d+ listed\)"))
     expect(results).to_contain_text("Ranked by Description filter and match count")
     expect(first.get_by_role("img")).to_have_attribute("alt", re.compile("Composite drawn from record thesis-S1"))
     screenshot(page, "search-results")
@@ -120,7 +121,9 @@ def test_fused_case_search_pages_through_possible_matches(page: Page, server: Se
     page.get_by_role("button", name="Search", exact=True).click()
     heading = page.locator("section.results").get_by_role("heading", level=2)
     expect(heading).to_contain_text("possible match")
-    weight, total = map(int, re.search(r"^(\d+) .*\(of (\d+) listed\)", heading.inner_text()).groups())  # type: ignore[union-attr]
+    counted = re.search(r"^(\d+) .*\(of (\d+) listed\)", heading.inner_text())
+    assert counted, heading.inner_text()
+    weight, total = map(int, counted.groups())
     assert 1 <= weight <= total
     items = page.locator("ol.matches > li")
     expect(items).to_have_count(min(total, 10))

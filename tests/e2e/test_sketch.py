@@ -66,8 +66,8 @@ def test_sketch_from_a_statement_runs_to_done(page: Page, server: Server) -> Non
     # The robotics figures beyond those seven are behind "Details", below the 3-D view, not 29 rows above it.
     expect(metrics.locator("tr")).to_have_count(len(CONTRACT_METRICS))
     expect(page.locator("details.more-figures")).not_to_have_attribute("open", "")
-    assert page.evaluate("() => { const s = document.querySelector('iframe.scene'), f = document.querySelector('table.metrics');"
-                         " return s.getBoundingClientRect().top < f.getBoundingClientRect().top }")
+    assert page.evaluate("() => document.querySelector('iframe.scene').getBoundingClientRect().top"
+                         " < document.querySelector('table.metrics').getBoundingClientRect().top")
     expect(page.get_by_text(re.compile(r"Played back \d+× faster than the arm drew"))).to_be_visible()
     scene = page.locator("iframe.scene")
     expect(scene).to_have_attribute("title", "Recorded 3-D view of the simulated NAO arm drawing the sketch "

@@ -87,15 +87,18 @@ export function ViewsPage() {
               label="Training views"
               caption="Training views"
               className="views"
-              columns={["Person", "Condition", "Witness", ...attributes.map((a) => a.label), "Added", <span className="sr-only">Actions</span>]}
+              columns={["Person", "Witness, condition", ...attributes.map((a) => a.label), "Added", <span className="sr-only">Actions</span>]}
             >
               {data.items.map((v) => (
                 <tr key={v.id}>
                   <th scope="row">
                     <Link href={`/records/${v.person_id}`}>{v.person_external_id}</Link>
                   </th>
-                  <td>{v.condition}</td>
-                  <td>{v.witness}</td>
+                  <td>
+                    {v.witness || <span className="muted">unnamed</span>}
+                    <br />
+                    <small className="muted">{v.condition}</small>
+                  </td>
                   {attributes.map((a) => (
                     <td key={a.key}>{valueLabel(vocabulary, a.key, v.description[a.key])}</td>
                   ))}
