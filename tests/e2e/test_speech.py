@@ -127,3 +127,26 @@ def test_without_speech_recognition_the_dialogue_says_so(page: Page, server: Ser
     page.keyboard.press("Enter")
     age = next(a for a in vocabulary["attributes"] if a["key"] == "age")
     expect(page.locator("h2.question")).to_contain_text(age["label"])
+
+
+def test_a_spoken_age_is_years_and_a_spoken_range_says_range(page: Page, server: Server, vocabulary: dict) -> None:
+    """Issue 19 item 2 by voice: "seventeen" is asked back, "range four" is range 4, "thirty three" is 33."""
+    page.context.add_init_script(FAKE_SPEECH)
+    case_id, _ = api_case(server)
+    sign_in(page, "officer")
+    page.goto(f"/cases/{case_id}/statement")
+    to_attribute(page, vocabulary, "age")
+    expect(robot_says(page)).to_contain_text("“range” and the number of the range")
+    hear(page, "seventeen")
+    expect(robot_says(page)).to_have_text("I heard 17. Is that an age of 17 years, or range 17 (96-100 years)?")
+    assert spoken(page)[-1] == robot_says(page).inner_text()
+    hear(page, "range four")
+    height = next(a for a in vocabulary["attributes"] if a["key"] == "height_cm")
+    expect(page.locator("h2.question")).to_contain_text(height["label"])
+    data = draft_when(server, case_id, lambda d: "age" in d.get("answers", {}))
+    assert data["answers"]["age"]["value"] == {"from": 31, "to": 35} and data["answers"]["age"]["reasked"] == 1
+    page.get_by_role("button", name="Back").click()
+    hear(page, "33")
+    expect(page.locator("h2.question")).to_contain_text(height["label"])
+    data = draft_when(server, case_id, lambda d: d["answers"]["age"]["value"] == 33)
+    assert data["answers"]["age"]["exact"] is True

@@ -1,7 +1,8 @@
 import { type FormEvent, useState } from "react";
 import { call, isMissingEndpoint } from "../api";
 import type { StatementOut } from "../client/types.gen";
-import { getCase, getDraft, listCaseSearches, listStatements, updateCase } from "../client/sdk.gen";
+import { getCase, getDraft, listCaseSearches, listSearchMethods, listStatements, updateCase } from "../client/sdk.gen";
+import { methodWords } from "./SearchPage";
 import { createSketch, createSketchFromPhoto, listSketches } from "../sketches";
 import { Link, navigate } from "../router";
 import { DataTable, ErrorMessage, formatDate, Loading, PageTitle, useAsync } from "../ui";
@@ -136,8 +137,21 @@ function StatementCard({ statement, caseId, all }: { statement: StatementOut; ca
   );
 }
 
+/** "3 of 100": the results whose score is at least a tenth of the top one's (the API's weight rule). */
+function weighty(results: Record<string, unknown>[]): string {
+  const scores = results.map((r) => Number(r.score)).filter(Number.isFinite);
+  if (scores.length !== results.length || !scores.length) return String(results.length);
+  const top = scores[0];
+  return `${top > 0 ? scores.filter((x) => x >= 0.1 * top).length : 0} of ${results.length}`;
+}
+
 function CaseSearches({ caseId }: { caseId: number }) {
   const searches = useAsync(() => call(listCaseSearches({ path: { case_id: caseId } })), [caseId]);
+  const methods = useAsync(() => call(listSearchMethods()), []);
+  const method = (name: string) => {
+    const m = methods.data?.find((x) => x.name === name);
+    return m ? methodWords(m).label : name;
+  };
   const missing = isMissingEndpoint(searches.error);
   return (
     <>
@@ -148,7 +162,7 @@ function CaseSearches({ caseId }: { caseId: number }) {
         <DataTable
           label="Searches of this case"
           caption="Searches of this case"
-          columns={["When", "Method", "By", "Statements", "Possible matches", "Ranked first"]}
+          columns={["When", "Method", "By", "Statements", "Possible matches carrying weight (of listed)", "Ranked first"]}
         >
           {searches.data.map((s) => (
             <tr key={String(s.id)}>
@@ -157,10 +171,10 @@ function CaseSearches({ caseId }: { caseId: number }) {
                   {formatDate(s.created_at)}
                 </Link>
               </td>
-              <td>{s.method}</td>
+              <td>{method(s.method)}</td>
               <td>{s.created_by}</td>
               <td>{s.statement_ids.length || "description"}</td>
-              <td>{s.results.length}</td>
+              <td>{weighty(s.results)}</td>
               <td>{String(s.results[0]?.external_id ?? "–")}</td>
             </tr>
           ))}

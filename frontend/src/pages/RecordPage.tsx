@@ -3,13 +3,14 @@
 // every row of the records table links here.
 import { useState } from "react";
 import { call, isMissingEndpoint } from "../api";
-import { deletePerson, getPerson, listViews, personAppearances, personHistory, restorePerson } from "../client/sdk.gen";
+import { deletePerson, getPerson, listSearchMethods, listViews, personAppearances, personHistory, restorePerson } from "../client/sdk.gen";
 import { Link } from "../router";
 import { useSession } from "../session";
 import { personComposite } from "../sketches";
 import { DataTable, ErrorMessage, formatDate, Loaded, Loading, PageTitle, useAsync } from "../ui";
 import { dialogueAttributes, useVocabulary, valueLabel } from "../vocabulary";
 import { RecordForm } from "./RecordsPage";
+import { methodWords } from "./SearchPage";
 
 export function RecordPage({ personId }: { personId: number }) {
   const { can } = useSession();
@@ -121,6 +122,11 @@ export function RecordPage({ personId }: { personId: number }) {
 
 function RecordAppearances({ personId }: { personId: number }) {
   const found = useAsync(() => call(personAppearances({ path: { person_id: personId } })), [personId]);
+  const methods = useAsync(() => call(listSearchMethods()), []);
+  const method = (name: string) => {
+    const m = methods.data?.find((x) => x.name === name);
+    return m ? methodWords(m).label : name;
+  };
   if (isMissingEndpoint(found.error)) {
     return (
       <>
@@ -155,7 +161,7 @@ function RecordAppearances({ personId }: { personId: number }) {
                       {s.case_id ? <Link href={`/cases/${s.case_id}/search?search=${s.search_id}`}>{formatDate(s.created_at)}</Link> : formatDate(s.created_at)}
                     </td>
                     <td>{s.case_id ? <Link href={`/cases/${s.case_id}`}>{s.case_reference ?? `case ${s.case_id}`}</Link> : <span className="muted">no case</span>}</td>
-                    <td>{s.method}</td>
+                    <td>{method(s.method)}</td>
                     <td>#{s.rank}</td>
                     <td>{s.created_by}</td>
                   </tr>
