@@ -668,9 +668,10 @@ def _run_and_store(session: Session, reader: Session, principal: Principal, *, m
                                                                     ranking.explanations, strict=True), start=1)
                if pid in shown]
     summary = readable.annotate(results)
+    grid = readable.grid_of(descriptions, trusted)
     results = [{"rank": r["rank"], "score": r["score"], "relative_score": r["relative_score"],
                 "tie_group": r["tie_group"], "tied": r["tied"], "person": r["person"],
-                "grid": readable.grid(descriptions, r["person"], trusted), "explanation": r["explanation"]}
+                "grid": grid(r["person"]), "explanation": r["explanation"]}
                for r in results]
     unranked_ids, reason = outcome.model.method.unrankable(outcome.gallery)
     unranked = [{"person_id": pid, "external_id": external_id, "reason": reason}
@@ -769,6 +770,7 @@ def stored_search(session: Session, reader: Session, search_id: int, principal: 
     trusted = (run_row.request or {}).get("trusted")
     results = [dict(r) for r in stored]
     summary = readable.annotate(results)
+    grid = readable.grid_of(descriptions, trusted)
     out = []
     for r in results:
         entry = shown.get(int(r["person_id"]))
@@ -780,7 +782,7 @@ def stored_search(session: Session, reader: Session, search_id: int, principal: 
                     "tie_group": r["tie_group"], "tied": r["tied"], "person_id": r["person_id"],
                     "external_id": r["external_id"], "person": person,
                     "changed_since": person is None or ("version" in r and person["version"] != r["version"]),
-                    "grid": readable.grid(descriptions, person, trusted) if person is not None else []})
+                    "grid": grid(person) if person is not None else []})
     repository.end_snapshot(reader)
     record(session, principal.actor, "search.view", object_type="search", object_id=search_id,
            detail={"case_id": run_row.case_id, "shown": [r["person_id"] for r in out if r["person"]]})
