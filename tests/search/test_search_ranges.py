@@ -64,7 +64,7 @@ def test_witness_model_likelihood_over_a_range(small_viewed):
     # "33" makes it.
     assert by_row[1] / by_row[0] > exact_row[1] / exact_row[0]
     contribution = ranged.explanations[0]["contributions"]["age"]
-    assert contribution["answer"] == {"from": 31, "to": 35}
+    assert contribution["answer"] == {"from": 31, "to": 35} and contribution["said"] == "31-35 years"
     assert contribution["agrees"] is True
 
 

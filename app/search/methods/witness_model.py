@@ -800,8 +800,10 @@ class WitnessModel(Method):
                 agrees = [None if v is None else all(a == v for a in shown) for v in values]
             llr = np.round(ll[key] - terms[key][1], 4)  # one call per attribute, not a round() per value
             answer = shown[0] if len(shown) == 1 else shown
+            said = "; ".join(vocab.said_text(key, a) for a in shown)  # quoted as the witnesses gave it
             keys.append(key)
-            entries.append([{"answer": answer, "record": v, "agrees": a, "llr": r, "confidence": confidence}
+            entries.append([{"answer": answer, "said": said, "record": v, "agrees": a, "llr": r,
+                             "confidence": confidence}
                             for v, a, r in zip(values, agrees, llr.tolist(), strict=True)])
             agreements.append(agrees)
             ratios.append(llr)
