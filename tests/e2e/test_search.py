@@ -132,7 +132,7 @@ def test_fused_case_search_pages_through_possible_matches(page: Page, server: Se
         expect(items.first).to_have_attribute("data-rank", "11")
         page.get_by_label("Possible matches per page").select_option("20")
         expect(items).to_have_count(min(total, 20))
-    expect(items.first.locator("table.match-grid")).to_be_visible()
+    expect(items.first.locator("table.match-grid").first).to_be_visible()
     # Both witnesses' answers as said, side by side in one cell; internals only behind the expert toggle.
     expect(items.first.locator("table.match-grid tr[data-attribute=lip] td").first).to_contain_text("; ")
     text = page.locator("section.results").inner_text()

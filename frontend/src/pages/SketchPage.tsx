@@ -150,7 +150,7 @@ export function SketchPage({ sketchId }: { sketchId: string }) {
                   height={390}
                 />
                 <figcaption>
-                  What the arm drew{has("drawing.png") ? " (cropped to the ink)" : " (the whole board, true to scale)"}
+                  What the arm drew{has("drawing.png") ? " (cropped to the ink)" : " (the whole board, true to scale)"}; a pen shows the skin tone by hatching
                 </figcaption>
               </figure>
             ) : null}
