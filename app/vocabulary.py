@@ -224,12 +224,6 @@ def bands_of_range(key: str, low: float, high: float) -> list[int]:
     return codes or [height_band((low + high) / 2)]
 
 
-def console_midpoint(key: str, band: Band) -> int:
-    """What the console stored for a pick of ``band`` before issue 19: the band's middle rounded half up
-    (JavaScript's Math.round). Migration 0005 reads such values back as the band's range."""
-    return _half_up((band.low + band.high) / 2)
-
-
 def _number_text(value: float) -> str:
     return str(int(value)) if float(value).is_integer() else f"{float(value):g}"
 
@@ -290,11 +284,6 @@ class VocabularyError(ValueError):
 
 RANGE_KEYS: tuple[str, ...] = ("age", "height_cm")
 _RANGE_TEXT = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*[-\u2013]\s*(\d+(?:\.\d+)?)\s*$")
-
-
-def is_range(value: object) -> bool:
-    """An answer given as a range ``{"from": a, "to": b}`` (age and height only)."""
-    return isinstance(value, dict)
 
 
 def range_text(key: str) -> str:
