@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import re
+
 from playwright.sync_api import Page, expect
 
-from tests.e2e.support import Server, screenshot, sign_in, unique
+from tests.e2e.support import ROOT, Server, screenshot, sign_in, unique
 
 
 def test_csv_import_reports_each_bad_row_and_imports_nothing(page: Page, server: Server) -> None:
@@ -139,3 +141,11 @@ def test_wrong_password_says_so_and_sign_out_ends_the_session(page: Page, server
     page.get_by_role("button", name="Sign out").click()
     expect(page.get_by_role("button", name="Sign in")).to_be_visible()
     assert page.request.get("/api/auth/me").status == 401
+
+
+def test_the_audit_filter_offers_every_action_the_service_writes() -> None:
+    """The console's action-type choices (AuditPage.tsx) against the actions app/ records; a new one must be added."""
+    pattern = re.compile(r'"((?:auth|account|case|statement|search|person|view|sketch)\.[a-z_]+)"')
+    written = {m for path in (ROOT / "app").rglob("*.py") for m in pattern.findall(path.read_text())}
+    offered = set(re.findall(r'\["([a-z_]+\.[a-z_]+)", "', (ROOT / "frontend/src/pages/AuditPage.tsx").read_text()))
+    assert written and not written - offered, f"actions missing from the audit filter: {sorted(written - offered)}"

@@ -34,6 +34,7 @@ export const AUDIT_ACTIONS: [string, string][] = [
   ["person.delete", "Record deleted"],
   ["person.restore", "Record restored"],
   ["person.import", "Records imported"],
+  ["person.export", "Records exported"],
   ["person.history", "Record history viewed"],
   ["person.appearances", "Record's searches viewed"],
   ["person.photo_add", "Photo added"],
@@ -42,8 +43,10 @@ export const AUDIT_ACTIONS: [string, string][] = [
   ["view.create", "Training view added"],
   ["view.import", "Training views imported"],
   ["view.delete", "Training view deleted"],
+  ["view.list", "Training views listed"],
   ["sketch.create", "Sketch started"],
   ["sketch.cancel", "Sketch cancelled"],
+  ["sketch.done", "Sketch finished"],
 ];
 const OUTCOMES = ["success", "denied", "failed", "error"];
 
