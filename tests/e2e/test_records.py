@@ -144,8 +144,10 @@ def test_wrong_password_says_so_and_sign_out_ends_the_session(page: Page, server
 
 
 def test_the_audit_filter_offers_every_action_the_service_writes() -> None:
-    """The console's action-type choices (AuditPage.tsx) against the actions app/ records; a new one must be added."""
+    """The console's action-type choices (AuditPage.tsx) against the actions app/ records."""
     pattern = re.compile(r'"((?:auth|account|case|statement|search|person|view|sketch)\.[a-z_]+)"')
     written = {m for path in (ROOT / "app").rglob("*.py") for m in pattern.findall(path.read_text())}
-    offered = set(re.findall(r'\["([a-z_]+\.[a-z_]+)", "', (ROOT / "frontend/src/pages/AuditPage.tsx").read_text()))
-    assert written and not written - offered, f"actions missing from the audit filter: {sorted(written - offered)}"
+    console = (ROOT / "frontend/src/pages/AuditPage.tsx").read_text()
+    offered = set(re.findall(r'\["([a-z_]+\.[a-z_]+)", "', console))
+    missing = sorted(written - offered)
+    assert written and not missing, f"actions missing from the audit filter: {missing}"
