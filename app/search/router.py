@@ -73,8 +73,11 @@ def _search_case(case_id: int, body: CaseSearchIn, session: Session, reader: Ses
 
 @router.get("/cases/{case_id}/searches", response_model=list[SearchRunOut], operation_id="list_case_searches",
             responses=responses(404))
-def case_searches(case_id: PathId, reader: ReadSessionDep, principal: Officer) -> list[SearchRunOut]:
-    return service.case_searches(reader, case_id, principal)
+def case_searches(case_id: PathId, session: SessionDep, reader: ReadSessionDep,
+                  principal: Officer) -> list[SearchRunOut]:
+    """The searches run for a case, newest first, each with its request as said and its results
+    (reopen one with GET /api/searches/{id}). Audited ("search.list")."""
+    return service.case_searches(session, reader, case_id, principal)
 
 
 @router.post("/search/lineup", response_model=LineupOut, operation_id="lineup_fillers", responses=SEARCH_RESPONSES)

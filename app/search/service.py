@@ -707,14 +707,17 @@ def answer_json(answer: dict[str, Any]) -> bytes:
     return pydantic_core.to_json(answer, inf_nan_mode="null")
 
 
-def case_searches(reader: Session, case_id: int, principal: Principal) -> list[SearchRunOut]:
-    """The searches run for a case the caller may see, newest first."""
+def case_searches(session: Session, reader: Session, case_id: int, principal: Principal) -> list[SearchRunOut]:
+    """The searches run for a case the caller may see, newest first; one "search.list" event."""
     cases.get_case(reader, case_id, principal)
     out = []
     for run_row in repository.case_runs(reader, case_id):
         item = SearchRunOut.model_validate(run_row, from_attributes=True)
         item.request = _request_in_order(item.request)
         out.append(item)
+    repository.end_snapshot(reader)
+    record(session, principal.actor, "search.list", object_type="case", object_id=case_id,
+           detail={"searches": [item.id for item in out]})
     return out
 
 

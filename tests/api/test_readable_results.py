@@ -104,6 +104,7 @@ def test_past_search_reopens_and_thumbnails_are_one_audit_event(client, analyst,
     # Reopened from the case: the same results, one "search.view" event.
     listed = client.get(f"/api/cases/{case['id']}/searches", headers=officer).json()
     assert [r["id"] for r in listed] == [body["search_id"]]
+    assert _events(db, "search.list")[-1].detail == {"searches": [body["search_id"]]}
     stored = client.get(f"/api/searches/{body['search_id']}", headers=officer).json()
     assert [r["person_id"] for r in stored["results"]] == [r["person"]["id"] for r in body["results"]]
     assert [r["relative_score"] for r in stored["results"]] == [r["relative_score"] for r in body["results"]]
