@@ -95,8 +95,8 @@ def test_admin_filters_the_audit_trail(page: Page, server: Server) -> None:
     page.get_by_label("User", exact=True).select_option("admin")
     page.get_by_role("button", name="Filter", exact=True).click()
     actions = page.locator("table.audit tbody td:nth-child(3)")
-    expect(actions.filter(has_not_text="auth.login")).to_have_count(0)  # waits for the filtered page
-    expect(actions.first).to_have_text("Sign-in auth.login")
+    expect(actions.filter(has_not_text="Sign-in")).to_have_count(0)  # waits for the filtered page
+    expect(actions.first).to_have_text("Sign-in")
     expect(page.locator("table.audit tbody td:nth-child(2)").filter(has_not_text="admin")).to_have_count(0)
     # Readable rows: one line each, no raw JSON.
     page.get_by_label("Action").select_option("")

@@ -47,6 +47,7 @@ def test_search_shows_possible_matches_with_explanations(page: Page, server: Ser
     screenshot(page, "search-results")
     page.set_viewport_size({"width": 390, "height": 844})
     screenshot(page, "search-results-phone")
+    assert page.evaluate("() => document.documentElement.scrollWidth") <= 390  # no sideways scrolling
     page.set_viewport_size({"width": 1366, "height": 900})
     screenshot(page, "search-results-1366")
     # "Possible matches" throughout: the console never calls a result an identification.

@@ -27,6 +27,7 @@ export const AUDIT_ACTIONS: [string, string][] = [
   ["search.run", "Search run"],
   ["search.view", "Past search reopened"],
   ["search.lineup", "Line-up fillers chosen"],
+  ["search.list", "Searches listed"],
   ["person.view", "Record viewed"],
   ["person.list", "Records listed"],
   ["person.create", "Record created"],
@@ -174,7 +175,7 @@ export function AuditPage() {
                   <td>{formatDate(e.at)}</td>
                   <td>{e.username}</td>
                   <td>
-                    {actionWords.get(e.action) ?? e.action} <code className="muted">{e.action}</code>
+                    <span title={e.action}>{actionWords.get(e.action) ?? e.action}</span>
                   </td>
                   <td>
                     {e.object_type === "person" && e.object_id ? (
@@ -193,7 +194,7 @@ export function AuditPage() {
                   </td>
                   <td>{e.client_ip}</td>
                   <td className="detail" title={Object.keys(e.detail).length ? JSON.stringify(e.detail) : undefined}>
-                    {detailLine(e.detail)}
+                    <span className="clamp">{detailLine(e.detail)}</span>
                   </td>
                 </tr>
               ))}

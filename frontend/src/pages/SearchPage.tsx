@@ -582,7 +582,7 @@ function MatchGrid({ grid, externalId }: { grid: GridCell[]; externalId: string 
                 <td>{record(c) || <span className="muted">unknown</span>}</td>
                 <td className="verdict">
                   <span aria-hidden="true">{c.verdict === "agrees" ? "✓ " : c.verdict === "disagrees" ? "✗ " : "– "}</span>
-                  {VERDICT_WORDS[c.verdict]}
+                  <span className="word">{VERDICT_WORDS[c.verdict]}</span>
                 </td>
               </tr>
             ))}
