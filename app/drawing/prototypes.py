@@ -735,7 +735,7 @@ def prototype_svg(attribute_key: str, code: int | None, *, size: int = 240, cont
             layers.append(Layer(around, stroke=CONTEXT_GREY, width=0.7, name="context"))
     # Close-ups (eyes, brows, nose, lips) are drawn with a bolder line: at 1 unit in a 90-150 unit
     # view they were thin and pale at the console's card size.
-    width = 1.1 if view[2] >= FRAME_WIDTH else 2.0
+    width = 2.4 if attribute_key == "special_mark" else 1.1 if view[2] >= FRAME_WIDTH else 2.0
     if strokes:
         layers.append(Layer(strokes, width=width, name=attribute_key))
     height = int(round(size * view[3] / view[2]))
