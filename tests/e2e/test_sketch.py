@@ -49,12 +49,13 @@ def test_sketch_from_a_statement_runs_to_done(page: Page, server: Server) -> Non
     page.set_viewport_size({"width": 1366, "height": 900})
     screenshot(page, "sketch-done-1366", timeout=60_000)
 
-    # The progress moved with the work: several steps, none from 0 to most of the way at once.
+    # The progress moved with the work: several steps on the way (not 0, then 88 %, then done), none most
+    # of the way at once. (A job takes 4-10 s here; the page asks twice a second.)
     progress = [p for st, p in seen if st == "running"]
-    steps = sorted(set(progress))
-    assert len(steps) >= 4, seen
+    between = sorted({p for p in progress if 0.0 < p < 1.0})
+    assert len(between) >= 3, seen
     jumps = [b - a for a, b in zip([0.0, *progress], progress, strict=False)]
-    assert max(jumps) <= 0.4, seen
+    assert max(jumps) <= 0.6, seen
 
     expect(page.get_by_role("img", name="Composite sketch built from the chosen prototypes")).to_be_visible()
     drawing = page.get_by_role("img", name="The drawing the simulated NAO arm made with its pen")

@@ -34,7 +34,8 @@ export function statusLine(job: Pick<SketchOut, "status" | "stage">): string {
   return stage ? `${status}: ${stage}` : status;
 }
 
-const POLL_MS = 1000;
+// Twice a second while it runs: a job takes a few seconds, and the bar should move as the worker writes it.
+const POLL_MS = 500;
 const UNITS: Record<string, string> = { mm: "mm", _s: "s", _deg: "°", _rad: "rad" };
 
 function unitOf(key: string): string {
