@@ -13,6 +13,7 @@ import { SearchPage } from "./pages/SearchPage";
 import { FaceSearchPage } from "./pages/FaceSearchPage";
 import { SketchPage } from "./pages/SketchPage";
 import { RecordsPage } from "./pages/RecordsPage";
+import { RecordPage } from "./pages/RecordPage";
 import { ViewsPage } from "./pages/ViewsPage";
 import { AuditPage } from "./pages/AuditPage";
 import { AccountsPage } from "./pages/AccountsPage";
@@ -211,6 +212,7 @@ function Routes() {
   if ((params = match("/cases/:id/faces", path))) return <FaceSearchPage caseId={Number(params.id)} />;
   if ((params = match("/sketches/:id", path))) return <SketchPage sketchId={params.id} />;
   if (path === "/records") return <RecordsPage />;
+  if ((params = match("/records/:id", path))) return <RecordPage personId={Number(params.id)} />;
   if (path === "/views") return <ViewsPage />;
   if (path === "/audit") return <AuditPage />;
   if (path === "/accounts") return <AccountsPage />;

@@ -1,7 +1,7 @@
 """face encodings
 
 Revision ID: 0006
-Revises: 0004
+Revises: 0005
 Create Date: 2026-12-22
 
 Issue 21: face recognition of record photos. ``photo_faces`` keeps, per record photo, every face the
@@ -16,7 +16,7 @@ from alembic import op
 from sqlalchemy.dialects import postgresql
 
 revision = '0006'
-down_revision = '0004'
+down_revision = '0005'
 branch_labels = None
 depends_on = None
 

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import re
+
 from playwright.sync_api import Page, expect
 
-from tests.e2e.support import Server, screenshot, sign_in, unique
+from tests.e2e.support import ROOT, Server, screenshot, sign_in, unique
 
 
 def test_csv_import_reports_each_bad_row_and_imports_nothing(page: Page, server: Server) -> None:
@@ -56,13 +58,15 @@ def test_analyst_edits_a_record_and_sees_its_history(page: Page, server: Server)
     page.goto("/records")
     page.get_by_label("External id contains").fill(external_id)
     page.get_by_role("button", name="Filter", exact=True).click()
-    page.get_by_role("button", name=f"Edit {external_id}").click()
+    # The record is opened on its own page from the table (issue 19 item 4), and edited there.
+    page.locator("table.records").get_by_role("link", name=external_id).click()
+    expect(page.get_by_role("heading", level=1)).to_have_text(f"Record {external_id}")
+    page.get_by_role("button", name="Edit", exact=True).click()
     form = page.get_by_role("form", name=f"Edit record {external_id}")
     form.get_by_label("Nose").select_option(label="6: Big")
     form.get_by_label("Reason for the change").fill("witness photo reviewed")
     form.get_by_role("button", name="Save").click()
-    expect(page.locator("table.records tbody")).to_contain_text("Big (6)")
-    page.get_by_role("button", name=f"History of {external_id}").click()
+    expect(page.locator(".record-attributes")).to_contain_text("Big (6)")
     history = page.locator("ol.history")
     expect(history.locator("li")).to_have_count(2)
     expect(history).to_contain_text("witness photo reviewed")
@@ -86,11 +90,24 @@ def test_admin_filters_the_audit_trail(page: Page, server: Server) -> None:
     sign_in(page, "admin")
     page.get_by_role("navigation", name="Main").get_by_role("link", name="Audit trail").click()
     expect(page.locator("table.audit tbody tr").first).to_be_visible()
-    page.get_by_label("Action").fill("auth.login")
+    # Issue 19 item 8: the filters are choices (action type, user, outcome, dates), not free text.
+    page.get_by_label("Action").select_option("auth.login")
+    page.get_by_label("User", exact=True).select_option("admin")
     page.get_by_role("button", name="Filter", exact=True).click()
     actions = page.locator("table.audit tbody td:nth-child(3)")
-    expect(actions.filter(has_not_text="auth.login")).to_have_count(0)  # waits for the filtered page
-    expect(actions.first).to_have_text("auth.login")
+    expect(actions.filter(has_not_text="Sign-in")).to_have_count(0)  # waits for the filtered page
+    expect(actions.first).to_have_text("Sign-in")
+    expect(page.locator("table.audit tbody td:nth-child(2)").filter(has_not_text="admin")).to_have_count(0)
+    # Readable rows: one line each, no raw JSON.
+    page.get_by_label("Action").select_option("")
+    page.get_by_label("User", exact=True).select_option("")
+    page.get_by_role("button", name="Filter", exact=True).click()
+    expect(page.locator("table.audit tbody tr").first).to_be_visible()
+    details = page.locator("table.audit td.detail").all_inner_texts()
+    assert details and not any("{" in d or '"' in d for d in details), details
+    heights = page.eval_on_selector_all("table.audit tbody tr",
+                                        "rows => rows.map(r => r.getBoundingClientRect().height)")
+    assert max(heights) < 80, heights
     page.get_by_role("button", name="Check the hash chain").click()
     expect(page.get_by_text("The chain is intact")).to_be_visible()
     screenshot(page, "audit-trail")
@@ -111,7 +128,7 @@ def test_training_views_import_and_list(page: Page, server: Server) -> None:
     row = page.locator("tbody tr", has_text=witness)
     expect(row).to_have_count(1)
     expect(row).to_contain_text("forensic")
-    expect(row.locator("td").nth(7)).to_have_text("unknown")  # the empty eye_shape cell (after condition, witness)
+    expect(row.locator("td").nth(6)).to_have_text("unknown")  # the empty eye_shape cell (after witness, condition)
 
 
 def test_wrong_password_says_so_and_sign_out_ends_the_session(page: Page, server: Server) -> None:
@@ -124,3 +141,13 @@ def test_wrong_password_says_so_and_sign_out_ends_the_session(page: Page, server
     page.get_by_role("button", name="Sign out").click()
     expect(page.get_by_role("button", name="Sign in")).to_be_visible()
     assert page.request.get("/api/auth/me").status == 401
+
+
+def test_the_audit_filter_offers_every_action_the_service_writes() -> None:
+    """The console's action-type choices (AuditPage.tsx) against the actions app/ records."""
+    pattern = re.compile(r'"((?:auth|account|case|statement|search|person|view|sketch)\.[a-z_]+)"')
+    written = {m for path in (ROOT / "app").rglob("*.py") for m in pattern.findall(path.read_text())}
+    console = (ROOT / "frontend/src/pages/AuditPage.tsx").read_text()
+    offered = set(re.findall(r'\["([a-z_]+\.[a-z_]+)", "', console))
+    missing = sorted(written - offered)
+    assert written and not missing, f"actions missing from the audit filter: {missing}"

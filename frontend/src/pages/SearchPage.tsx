@@ -2,13 +2,13 @@
 // search run again without taking the statement again (the thesis's refinement loop).
 import { type FormEvent, useEffect, useMemo, useState } from "react";
 import { call, isMissingEndpoint } from "../api";
-import type { CaseSearchIn, SearchIn, SearchMethodOut, SearchOut, SearchResult, StatementOut } from "../client/types.gen";
-import { correctStatement, getCase, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
+import type { CaseSearchIn, PersonOut, SearchIn, SearchMethodOut, SearchOut, SearchResult, StatementOut, StoredSearchOut } from "../client/types.gen";
+import { correctStatement, getCase, getSearch, listSearchMethods, listStatements, search as searchDescriptions, searchCase } from "../client/sdk.gen";
 import { CONFIDENCE_LABELS } from "../dialogue/state";
 import { createSketch, personComposite } from "../sketches";
 import { Link, navigate, useLocation } from "../router";
-import { ErrorMessage, Loading, PageTitle, TableWrap, useAsync } from "../ui";
-import { type Attribute, type Choice, choiceOf, choicesFor, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
+import { type Async, ErrorMessage, formatDate, Loading, PageTitle, TableWrap, useAsync } from "../ui";
+import { type Attribute, type Choice, choicesFor, saidKey, dialogueAttributes, labelOf, useVocabulary, valueLabel, type Vocabulary } from "../vocabulary";
 
 const PAGE_SIZES = [10, 20, 30];
 const FETCH_LIMIT = 100;
@@ -24,6 +24,9 @@ export function SearchPage({ caseId }: { caseId: number }) {
   const statements = useAsync(() => call(listStatements({ path: { case_id: caseId }, query: { current_only: true } })), [caseId]);
   const methods = useAsync(() => call(listSearchMethods()), []);
   const wanted = query.get("statement");
+  // A past search of the case, reopened from the case page (?search=ID): its stored possible matches.
+  const pastId = Number(query.get("search")) || null;
+  const past = useAsync(() => (pastId ? call(getSearch({ path: { search_id: pastId } })) : Promise.resolve(null)), [pastId]);
 
   const [selected, setSelected] = useState<number[] | null>(null);
   const [method, setMethod] = useState("");
@@ -57,7 +60,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
   const attributes = dialogueAttributes(vocabulary);
   const chosen = current.filter((s) => selected?.includes(s.id));
   const described = (s: StatementOut): Description => ({ ...s.description, ...(edits[s.id] ?? {}) });
-  const changed = chosen.some((s) => Object.keys(edits[s.id] ?? {}).some((k) => String(edits[s.id][k] ?? "") !== String(s.description[k] ?? "")));
+  const changed = chosen.some((s) => Object.keys(edits[s.id] ?? {}).some((k) => saidKey(edits[s.id][k]) !== saidKey(s.description[k])));
 
   const search = async (event?: FormEvent) => {
     event?.preventDefault();
@@ -136,7 +139,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
               <select value={method} onChange={(e) => setMethod(e.target.value)} aria-describedby="method-help">
                 {(methods.data ?? []).map((m) => (
                   <option key={m.name} value={m.name}>
-                    {m.name}
+                    {methodWords(m).label}
                     {m.state === "training" ? " (training)" : ""}
                   </option>
                 ))}
@@ -157,9 +160,7 @@ export function SearchPage({ caseId }: { caseId: number }) {
               Compare only the answers the witness was sure of (trusted attributes)
             </label>
           </div>
-          <p id="method-help" className="muted">
-            {methods.data?.find((m) => m.name === method)?.description}
-          </p>
+          <HowItWorks method={methods.data?.find((m) => m.name === method)} />
           <MethodState method={methods.data?.find((m) => m.name === method)} />
           <Refine vocabulary={vocabulary} attributes={attributes} statements={chosen} edits={edits} setEdits={setEdits} choices={(a) => choicesFor(vocabulary, pictures, a)} />
           {changed && chosen.length === 1 ? (
@@ -200,8 +201,75 @@ export function SearchPage({ caseId }: { caseId: number }) {
           current views is being trained. Search again in a moment for it.
         </p>
       ) : null}
-      {result ? <Results result={result} page={page} pageSize={pageSize} setPage={setPage} refined={refined} /> : null}
+      {!result && pastId ? <PastSearch state={past} methods={methods.data ?? []} page={page} pageSize={pageSize} setPage={setPage} /> : null}
+      {result ? (
+        <Results
+          result={result}
+          page={page}
+          pageSize={pageSize}
+          setPage={setPage}
+          refined={refined}
+          methodLabel={methodWords(methods.data?.find((m) => m.name === result.method) ?? { name: result.method, description: "" }).label}
+        />
+      ) : null}
     </section>
+  );
+}
+
+/** A stored search, as it answered then (records deleted since are said, not silently dropped). */
+function PastSearch({ state, methods, page, pageSize, setPage }: {
+  state: Async<StoredSearchOut | null>;
+  methods: SearchMethodOut[];
+  page: number;
+  pageSize: number;
+  setPage: (p: number) => void;
+}) {
+  if (state.error) return <ErrorMessage error={state.error} title="The past search could not be opened" />;
+  if (!state.data) return <Loading what="the past search" />;
+  const s = state.data;
+  const kept = s.results.filter((r) => r.person !== null);
+  const gone = s.results.length - kept.length;
+  const changed = kept.filter((r) => r.changed_since).length;
+  const asOut = {
+    method: s.method,
+    disclaimer: s.disclaimer,
+    search_id: s.id,
+    top_ties: s.top_ties,
+    carrying_weight: s.carrying_weight,
+    weight_rule: s.weight_rule,
+    results: kept.map((r) => ({ ...r, person: r.person as PersonOut, explanation: {} })),
+  } as SearchOut;
+  const m = methods.find((x) => x.name === s.method);
+  return (
+    <>
+      <p className="notice past-search" role="status">
+        A past search, reopened: run by {s.created_by} on {formatDate(s.created_at)}, possible matches as they were then.
+        {gone ? ` ${gone} record${gone === 1 ? " has" : "s have"} been deleted since.` : ""}
+        {changed ? ` ${changed} record${changed === 1 ? " has" : "s have"} changed since.` : ""} Search again for today's ranking.
+      </p>
+      <Results result={asOut} page={page} pageSize={pageSize} setPage={setPage} refined={false} methodLabel={s.label || (m ? methodWords(m).label : s.method)} />
+    </>
+  );
+}
+
+/** A method in words (issue 19's `label`, `how_it_works`, `score_meaning`), its code name kept for experts. */
+export function methodWords(m: SearchMethodOut): { label: string; how: string; score: string } {
+  const w = m as SearchMethodOut & { label?: string; how_it_works?: string; score_meaning?: string };
+  return { label: w.label || m.name, how: w.how_it_works || m.description, score: w.score_meaning || "" };
+}
+
+function HowItWorks({ method }: { method: SearchMethodOut | undefined }) {
+  if (!method) return null;
+  const words = methodWords(method);
+  return (
+    <details className="how-it-works" id="method-help">
+      <summary>How “{words.label}” works</summary>
+      <p>{words.how}</p>
+      {words.score ? <p>{words.score}</p> : null}
+      <p className="muted">
+        Method name in the API: <code>{method.name}</code>
+      </p>
+    </details>
   );
 }
 
@@ -256,26 +324,26 @@ function Refine({ vocabulary, attributes, statements, edits, setEdits, choices }
                   {statements.map((s) => {
                     const value = edits[s.id]?.[a.key] !== undefined ? edits[s.id][a.key] : s.description[a.key];
                     const original = s.description[a.key];
-                    const current = choiceOf(vocabulary, a, options, value as never);
-                    const isEdited = edits[s.id]?.[a.key] !== undefined && String(edits[s.id][a.key] ?? "") !== String(original ?? "");
+                    const isEdited = edits[s.id]?.[a.key] !== undefined && saidKey(edits[s.id][a.key]) !== saidKey(original);
+                    // The answer as said is always one of the options (an exact age, a range of its own).
+                    const asSaid = value !== null && value !== undefined && !options.some((o) => saidKey(o.value) === saidKey(value));
                     return (
                       <td key={s.id} className={isEdited ? "edited" : ""}>
                         <select
                           aria-label={`${a.label} for ${s.witness}`}
-                          value={value === null || value === undefined ? "" : a.kind === "interval" && current ? String(current.value) : String(value)}
+                          value={saidKey(value)}
                           onChange={(e) => {
                             const raw = e.target.value;
-                            const choice = options.find((o) => String(o.value) === raw);
-                            setEdits({ ...edits, [s.id]: { ...(edits[s.id] ?? {}), [a.key]: raw === "" ? null : choice ? choice.value : raw } });
+                            const choice = options.find((o) => saidKey(o.value) === raw);
+                            const next = raw === "" ? null : choice ? choice.value : saidKey(value) === raw ? value : raw;
+                            setEdits({ ...edits, [s.id]: { ...(edits[s.id] ?? {}), [a.key]: next } });
                           }}
                         >
                           <option value="">unknown</option>
-                          {a.kind === "interval" && value !== null && value !== undefined && (!current || String(current.value) !== String(value)) ? (
-                            <option value={String(value)}>{valueLabel(vocabulary, a.key, value)}</option>
-                          ) : null}
+                          {asSaid ? <option value={saidKey(value)}>{valueLabel(vocabulary, a.key, value)}</option> : null}
                           {options.map((o) => (
-                            <option key={String(o.value)} value={String(o.value)}>
-                              {o.number}: {o.label}
+                            <option key={saidKey(o.value)} value={saidKey(o.value)}>
+                              {a.kind === "interval" ? `range ${o.number}` : o.number}: {o.label}
                             </option>
                           ))}
                         </select>
@@ -320,29 +388,99 @@ function SketchButton({ caseId, statement, description }: { caseId: number; stat
   );
 }
 
-function Results({ result, page, pageSize, setPage, refined }: {
+/** Issue 19's readable fields of a search answer (SearchOut), read defensively: older services lack them. */
+interface GridCell {
+  key: string;
+  label: string;
+  said?: unknown[];
+  record?: unknown;
+  said_text: string;
+  record_text: string;
+  verdict: "agrees" | "disagrees" | "not_compared";
+}
+interface Readable {
+  relative_score?: number;
+  tie_group?: number;
+  tied?: boolean;
+  grid?: GridCell[];
+}
+interface ReadableOut {
+  top_ties?: number;
+  carrying_weight?: number;
+  weight_rule?: string;
+  unranked?: { person_id: number; external_id: string; reason: string }[];
+  unranked_total?: number;
+}
+
+/** "a result carries … score (relative_score >= 0.1)" -> "A result carries … score." (the field name is for experts) */
+function sentence(text: string): string {
+  const plain = text.replace(/\s*\([^)]*\)\s*$/, "").trim();
+  return plain ? `${plain[0].toUpperCase()}${plain.slice(1)}${plain.endsWith(".") ? "" : "."}` : "";
+}
+
+/** How a result's score reads: against the top result's, and ties said as ties. */
+export function scoreWords(result: SearchResult & Readable, top: number, tiedWith: number): string {
+  const relative = result.relative_score ?? (top > 0 ? result.score / top : 0);
+  if (tiedWith > 1 && relative >= 0.9999) return result.rank === 1 ? `top score, tied ${tiedWith} ways` : `tied with the top (${tiedWith} share it)`;
+  if (relative >= 0.9999) return "top score";
+  const percent = relative * 100;
+  const text = percent >= 10 ? `${Math.round(percent)} %` : percent >= 1 ? `${percent.toFixed(1)} %` : "under 1 %";
+  return `${text} of the top score${tiedWith > 1 ? `, tied ${tiedWith} ways` : ""}`;
+}
+
+export function Results({ result, page, pageSize, setPage, refined, methodLabel }: {
   result: SearchOut;
   page: number;
   pageSize: number;
   setPage: (p: number) => void;
   refined: boolean;
+  methodLabel?: string;
 }) {
+  const [expert, setExpert] = useState(false);
+  const extra = result as SearchOut & ReadableOut;
   const total = result.results.length;
   const pages = Math.max(1, Math.ceil(total / pageSize));
   const shown = result.results.slice(page * pageSize, page * pageSize + pageSize);
+  const top = result.results[0]?.score ?? 0;
+  // Ties: the API's tie groups, else equal scores.
+  const groupOf = (r: SearchResult & Readable) => r.tie_group ?? r.score;
+  const sizes = new Map<number, number>();
+  for (const r of result.results as (SearchResult & Readable)[]) sizes.set(groupOf(r), (sizes.get(groupOf(r)) ?? 0) + 1);
+  const topTies = extra.top_ties ?? (result.results.length ? sizes.get(groupOf(result.results[0] as SearchResult & Readable)) ?? 1 : 0);
+  const weight = extra.carrying_weight;
   return (
     <section className="results" aria-labelledby="results-title">
       <h2 id="results-title">
-        {total} possible match{total === 1 ? "" : "es"} <span className="muted">({result.method}{refined ? ", with changed answers" : ""})</span>
+        {weight !== undefined ? (
+          <>
+            {weight} possible match{weight === 1 ? "" : "es"} carr{weight === 1 ? "ies" : "y"} real weight{" "}
+            <span className="muted">
+              (of {total} listed{refined ? ", with changed answers" : ""})
+            </span>
+          </>
+        ) : (
+          <>
+            {total} possible match{total === 1 ? "" : "es"} {refined ? <span className="muted">(with changed answers)</span> : null}
+          </>
+        )}
       </h2>
+      <p className="result-summary">
+        Ranked by <strong>{methodLabel ?? result.method}</strong>.{" "}
+        {extra.weight_rule ? <span>{sentence(extra.weight_rule)} </span> : null}
+        {topTies > 1 ? <strong>{topTies} records share the top score: the method cannot tell them apart. </strong> : null}
+      </p>
       <p className="disclaimer" role="note">
         {result.disclaimer || DEFAULT_DISCLAIMER}
       </p>
-      <Stats stats={result.stats} />
+      <label className="check expert">
+        <input type="checkbox" checked={expert} onChange={(e) => setExpert(e.target.checked)} />
+        Show the method's internals (for experts)
+      </label>
+      {expert ? <Stats stats={result.stats} /> : null}
       {total === 0 ? <p>No possible match. Change an answer and search again, or draw a sketch of the description.</p> : null}
       <ol className="matches" start={page * pageSize + 1}>
         {shown.map((r) => (
-          <MatchCard key={`${r.rank}-${r.person.id}`} result={r} />
+          <MatchCard key={`${r.rank}-${r.person?.id}`} result={r} top={top} tiedWith={sizes.get(groupOf(r as SearchResult & Readable)) ?? 1} expert={expert} />
         ))}
       </ol>
       {pages > 1 ? (
@@ -357,6 +495,21 @@ function Results({ result, page, pageSize, setPage, refined }: {
             Next {pageSize}
           </button>
         </nav>
+      ) : null}
+      {extra.unranked && extra.unranked.length ? (
+        <details className="unranked">
+          <summary>
+            {extra.unranked_total ?? extra.unranked.length} record{(extra.unranked_total ?? extra.unranked.length) === 1 ? "" : "s"} this method cannot rank
+          </summary>
+          <ul>
+            {extra.unranked.map((u) => (
+              <li key={u.person_id}>
+                <Link href={`/records/${u.person_id}`}>{u.external_id}</Link> <span className="muted">– {u.reason}</span>
+              </li>
+            ))}
+          </ul>
+          {(extra.unranked_total ?? 0) > extra.unranked.length ? <p className="muted">and {(extra.unranked_total ?? 0) - extra.unranked.length} more.</p> : null}
+        </details>
       ) : null}
     </section>
   );
@@ -391,11 +544,62 @@ function short(value: unknown): string {
   return JSON.stringify(value);
 }
 
-function MatchCard({ result }: { result: SearchResult }) {
+const VERDICT_WORDS: Record<GridCell["verdict"], string> = { agrees: "agrees", disagrees: "disagrees", not_compared: "not compared" };
+
+/** Each answer as said beside the record's value, with whether they agree. */
+function MatchGrid({ grid, externalId }: { grid: GridCell[]; externalId: string }) {
   const { vocabulary } = useVocabulary();
+  // The console's own words for a value (a nose "Small, with a turned-up tip", not "Monroe"), from the
+  // raw answers; the API's texts where it sent none.
+  const said = (c: GridCell) =>
+    Array.isArray(c.said) ? c.said.map((v) => (v === null || v === undefined ? "–" : valueLabel(vocabulary, c.key, v))).join("; ") : c.said_text;
+  const record = (c: GridCell) => ("record" in c ? (c.record === null || c.record === undefined ? "" : valueLabel(vocabulary, c.key, c.record)) : c.record_text);
+  // Two half-tables side by side on a wide screen (five attributes each), one under the other on a phone.
+  const half = Math.ceil(grid.length / 2);
+  return (
+    <div className="match-grids">
+      {[grid.slice(0, half), grid.slice(half)].map((part, i) => (
+        <table className="match-grid" key={i}>
+          <caption className="sr-only">
+            Answers beside record {externalId}
+            {i ? ", continued" : ""}
+          </caption>
+          <thead>
+            <tr>
+              <th scope="col">Attribute</th>
+              <th scope="col">Witness said</th>
+              <th scope="col">Record</th>
+              <th scope="col">
+                <span className="sr-only">Comparison</span>
+              </th>
+            </tr>
+          </thead>
+          <tbody>
+            {part.map((c) => (
+              <tr key={c.key} className={c.verdict} data-attribute={c.key}>
+                <th scope="row">{c.label}</th>
+                <td>{said(c) || <span className="muted">–</span>}</td>
+                <td>{record(c) || <span className="muted">unknown</span>}</td>
+                <td className="verdict">
+                  <span aria-hidden="true">{c.verdict === "agrees" ? "✓ " : c.verdict === "disagrees" ? "✗ " : "– "}</span>
+                  <span className="word">{VERDICT_WORDS[c.verdict]}</span>
+                </td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
+      ))}
+    </div>
+  );
+}
+
+function MatchCard({ result, top, tiedWith, expert }: { result: SearchResult; top: number; tiedWith: number; expert: boolean }) {
+  const { vocabulary } = useVocabulary();
+  const readable = result as SearchResult & Readable;
   const person = result.person as SearchResult["person"] & Record<string, unknown>;
   const photo = person.photos?.[0]?.url;
   const [pictureFailed, setPictureFailed] = useState(false);
+  const rules = Array.isArray(result.explanation?.rules) ? (result.explanation.rules as { text?: string }[]).filter((r) => r.text) : [];
   return (
     <li className="card match" data-rank={result.rank}>
       <figure>
@@ -414,17 +618,37 @@ function MatchCard({ result }: { result: SearchResult }) {
       </figure>
       <div className="match-body">
         <h3>
-          <span className="rank">#{result.rank}</span> {person.external_id}
-          <span className="score" title="score of the method, 0 to 1">
-            score {formatScore(result.score)}
-          </span>
+          <span className="rank">#{result.rank}</span> <Link href={`/records/${person.id}`}>{person.external_id}</Link>
+          <span className={`score${tiedWith > 1 ? " tied" : ""}`}>{scoreWords(readable, top, tiedWith)}</span>
         </h3>
-        <p className="record-line">
-          {dialogueAttributes(vocabulary)
-            .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, person[a.key])}`)
-            .join(" · ")}
-        </p>
-        <Explanation explanation={result.explanation} person={person} />
+        {readable.grid?.length ? (
+          <MatchGrid grid={readable.grid} externalId={person.external_id} />
+        ) : (
+          <>
+            <p className="record-line">
+              {dialogueAttributes(vocabulary)
+                .map((a) => `${a.label}: ${valueLabel(vocabulary, a.key, person[a.key])}`)
+                .join(" · ")}
+            </p>
+            <Explanation explanation={result.explanation} person={person} />
+          </>
+        )}
+        {rules.length ? (
+          <div className="rules">
+            <strong>Rules that fired, on the witness's answers:</strong>
+            <ul>
+              {rules.slice(0, 5).map((r, i) => (
+                <li key={i}>{r.text}</li>
+              ))}
+            </ul>
+          </div>
+        ) : null}
+        {expert ? (
+          <div className="internals">
+            <p className="muted">Score as the method gives it: {formatScore(result.score)}</p>
+            <Facts summary="Details" entries={Object.entries(result.explanation ?? {})} />
+          </div>
+        ) : null}
       </div>
     </li>
   );
@@ -433,7 +657,7 @@ function MatchCard({ result }: { result: SearchResult }) {
 const LIST_KEYS = ["agreed", "disagreed"] as const;
 
 /** Why a record is a possible match: the answers that agreed and disagreed, and what was not compared. */
-function Explanation({ explanation, heading, person }: { explanation: Record<string, unknown>; heading?: string; person: Record<string, unknown> }) {
+function Explanation({ explanation, heading, person, expert }: { explanation: Record<string, unknown>; heading?: string; person: Record<string, unknown>; expert?: boolean }) {
   const { vocabulary } = useVocabulary();
   if (!explanation || typeof explanation !== "object") return null;
   const witnesses = Array.isArray(explanation.witnesses) ? (explanation.witnesses as Record<string, unknown>[]) : null;
@@ -477,9 +701,9 @@ function Explanation({ explanation, heading, person }: { explanation: Record<str
         </p>
       ) : null}
       {witnesses
-        ? witnesses.map((w, i) => <Explanation key={i} explanation={w} heading={`Statement ${i + 1}`} person={person} />)
+        ? witnesses.map((w, i) => <Explanation key={i} explanation={w} heading={`Statement ${i + 1}`} person={person} expert={expert} />)
         : null}
-      {rest.length ? <Facts summary="Details" entries={rest} /> : null}
+      {rest.length && expert ? <Facts summary="Details" entries={rest} /> : null}
     </div>
   );
 }
