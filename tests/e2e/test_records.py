@@ -145,7 +145,7 @@ def test_wrong_password_says_so_and_sign_out_ends_the_session(page: Page, server
 
 def test_the_audit_filter_offers_every_action_the_service_writes() -> None:
     """The console's action-type choices (AuditPage.tsx) against the actions app/ records."""
-    pattern = re.compile(r'"((?:auth|account|case|statement|search|person|view|sketch)\.[a-z_]+)"')
+    pattern = re.compile(r'"((?:auth|account|case|statement|search|person|view|sketch|face|liveness)\.[a-z_]+)"')
     written = {m for path in (ROOT / "app").rglob("*.py") for m in pattern.findall(path.read_text())}
     console = (ROOT / "frontend/src/pages/AuditPage.tsx").read_text()
     offered = set(re.findall(r'\["([a-z_]+\.[a-z_]+)", "', console))

@@ -48,6 +48,8 @@ export const AUDIT_ACTIONS: [string, string][] = [
   ["sketch.create", "Sketch started"],
   ["sketch.cancel", "Sketch cancelled"],
   ["sketch.done", "Sketch finished"],
+  ["face.enrol", "Face enrolled from a photo"],
+  ["face.search", "Search by photo"],
 ];
 const OUTCOMES = ["success", "denied", "failed", "error"];
 
