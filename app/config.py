@@ -11,6 +11,7 @@ from pydantic import Field, SecretStr, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 ROOT = Path(__file__).resolve().parent.parent
+LIVENESS_ACTIONS = ("blink", "open_mouth", "turn_left", "turn_right")  # the contract's (app/liveness/analysis.py)
 
 
 class Settings(BaseSettings):
@@ -92,6 +93,14 @@ class Settings(BaseSettings):
     # fields (a statement with its free recall is under 100 kB), and the analyses that take tables.
     max_json_bytes: int = 256 * 1024
     max_analysis_bytes: int = 4 * 1024 * 1024
+    # Liveness (app/liveness): a challenge is answered within this many seconds of being issued; the
+    # upload is capped in bytes (a browser's VP8 at 2.5 Mbit/s is ~0.3 MB/s) and in recorded seconds.
+    liveness_challenge_seconds: int = 120
+    max_video_bytes: int = 25 * 1024 * 1024
+    liveness_max_video_seconds: float = 40.0
+    # Tests only (refused in any other environment): every challenge gets these actions, comma-separated,
+    # so a recorded real video can answer it. No route can set or read it.
+    liveness_test_actions: str = ""
 
     @model_validator(mode="after")
     def _defaults(self) -> "Settings":
@@ -105,6 +114,12 @@ class Settings(BaseSettings):
             self.embedded_worker = self.is_sqlite
         if self.environment == "production" and not self.cookie_secure:
             raise ValueError("EYEWITNESS_COOKIE_SECURE must be true when EYEWITNESS_ENVIRONMENT=production")
+        if self.liveness_test_actions:
+            if self.environment != "test":
+                raise ValueError("EYEWITNESS_LIVENESS_TEST_ACTIONS is refused outside EYEWITNESS_ENVIRONMENT=test")
+            unknown = [a for a in self.liveness_test_actions.split(",") if a.strip() not in LIVENESS_ACTIONS]
+            if unknown:
+                raise ValueError(f"EYEWITNESS_LIVENESS_TEST_ACTIONS: unknown actions {unknown}; allowed {list(LIVENESS_ACTIONS)}")
         if self.audit_anchor_path is None:
             self.audit_anchor_path = self.data_dir / "audit-anchors.log"
         if self.environment == "production" and len(self.audit_key.get_secret_value()) < 32:

@@ -30,11 +30,13 @@ class BodyCaps:
     csv: int
     photo: int
     analysis: int
+    video: int = 0  # 0: the default cap
+    stereo: int = 0
 
     def for_path(self, path: str) -> int:
         for pattern, kind in _ROUTE_CAPS:
             if pattern.fullmatch(path):
-                return getattr(self, kind)
+                return getattr(self, kind) or self.default
         return self.default
 
 
@@ -45,6 +47,8 @@ _ROUTE_CAPS = tuple((re.compile(pattern), kind) for pattern, kind in (
     (r"/api/roughset/analyze", "analysis"),
     (r"/api/kinematics/(ik|fk)", "analysis"),
     (r"/api/calibration", "analysis"),
+    (r"/api/liveness/challenges/[^/]+/response", "video"),
+    (r"/api/liveness/stereo", "stereo"),
 ))
 
 MULTIPART_OVERHEAD = 64 * 1024

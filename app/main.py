@@ -237,7 +237,8 @@ def create_app() -> FastAPI:
 
     app.add_middleware(RequestGuard, cookie_name=settings.cookie_name, caps=BodyCaps(
         default=settings.max_json_bytes, csv=settings.max_csv_bytes,
-        photo=settings.max_photo_bytes + MULTIPART_OVERHEAD, analysis=settings.max_analysis_bytes))
+        photo=settings.max_photo_bytes + MULTIPART_OVERHEAD, analysis=settings.max_analysis_bytes,
+        video=settings.max_video_bytes + MULTIPART_OVERHEAD, stereo=2 * settings.max_photo_bytes + MULTIPART_OVERHEAD))
     app.add_middleware(SecurityHeaders)
     app.add_middleware(StallWatchMiddleware, watch=stalls)  # outermost: it times the whole request
 
@@ -277,6 +278,7 @@ def api_routers() -> tuple[APIRouter, ...]:
     from app.calibration.router import router as calibration_router
     from app.cases.router import router as cases_router
     from app.kinematics.router import router as kinematics_router
+    from app.liveness.router import router as liveness_router
     from app.persons.router import router as persons_router
     from app.prototypes.router import router as prototypes_router
     from app.roughset.router import router as roughset_router
@@ -285,7 +287,8 @@ def api_routers() -> tuple[APIRouter, ...]:
     from app.views.router import router as views_router
 
     return (search_router, cases_router, persons_router, auth_router, sketches_router, prototypes_router,
-            views_router, roughset_router, audit_router, calibration_router, kinematics_router)
+            views_router, roughset_router, audit_router, calibration_router, kinematics_router,
+            liveness_router)
 
 
 def _document_extra_models(app: FastAPI) -> None:

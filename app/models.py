@@ -4,11 +4,12 @@ from app.audit.models import AuditEvent
 from app.auth.models import AuthToken, LoginBackoff, LoginLock, User
 from app.cases.models import Case, Statement, StatementDraft
 from app.db import Base
+from app.liveness.models import LivenessChallenge
 from app.persons.models import DataVersion, Person, PersonPhoto, PersonVersion
 from app.search.models import ModelVersion, SearchRun
 from app.sketches.models import SketchFile, SketchJob
 from app.views.models import TrainingView
 
 __all__ = ["AuditEvent", "AuthToken", "Base", "Case", "DataVersion", "LoginBackoff", "LoginLock", "ModelVersion",
-           "Person", "PersonPhoto", "PersonVersion", "SearchRun", "SketchFile", "SketchJob", "Statement",
+           "LivenessChallenge", "Person", "PersonPhoto", "PersonVersion", "SearchRun", "SketchFile", "SketchJob", "Statement",
            "StatementDraft", "TrainingView", "User"]

@@ -1,9 +1,8 @@
 """Per-frame face, 68 landmarks and a face encoding, behind one small interface.
 
 `FaceTracker` is what the rest of app/liveness uses; `DlibFaceTracker` is the implementation that ships
-today (dlib's HOG detector, its 68-point shape predictor and its ResNet face encoder, the models of the
-``face-recognition-models`` wheel). When app/faces has a shared detector/encoder, an adapter with the
-same two methods replaces it without touching the analysis.
+today (dlib's HOG detector and ResNet face encoder as app/faces loads them, and the 68-point shape
+predictor of the ``face-recognition-models`` wheel).
 """
 
 from __future__ import annotations
@@ -48,11 +47,14 @@ def _model_path(name: str) -> str:
 
 @cache
 def _dlib_models():  # noqa: ANN202
+    """The detector and the ResNet encoder are app/faces's own loaded copies (one per process, 22 MB for the
+    encoder); the 68-point predictor (100 MB) is liveness's alone (app/faces uses the 5-point one)."""
     import dlib
 
-    return (dlib.get_frontal_face_detector(),
-            dlib.shape_predictor(_model_path("shape_predictor_68_face_landmarks.dat")),
-            dlib.face_recognition_model_v1(_model_path("dlib_face_recognition_resnet_model_v1.dat")))
+    from app.faces import models as faces_models
+
+    return (faces_models.detector(), dlib.shape_predictor(_model_path("shape_predictor_68_face_landmarks.dat")),
+            faces_models.embedder())
 
 
 def _points(shape) -> np.ndarray:  # noqa: ANN001
