@@ -49,6 +49,7 @@ _ROUTE_CAPS = tuple((re.compile(pattern), kind) for pattern, kind in (
     (r"/api/calibration", "analysis"),
     (r"/api/liveness/challenges/[^/]+/response", "video"),
     (r"/api/liveness/stereo", "stereo"),
+    (r"/api/liveness/challenges/[^/]+/preview", "photo"),
 ))
 
 MULTIPART_OVERHEAD = 64 * 1024

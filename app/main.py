@@ -41,7 +41,7 @@ SCENE_CSP = ("default-src 'self' data: blob:; script-src 'self' 'unsafe-inline' 
 
 SVG_CSP = "default-src 'none'; style-src 'unsafe-inline'; frame-ancestors 'self'"
 COMMON_HEADERS = ((b"x-content-type-options", b"nosniff"), (b"referrer-policy", b"no-referrer"),
-                  (b"permissions-policy", b"camera=(), geolocation=(), microphone=(self)"),
+                  (b"permissions-policy", b"camera=(self), geolocation=(), microphone=(self)"),
                   (b"cross-origin-opener-policy", b"same-origin"))
 
 

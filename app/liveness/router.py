@@ -9,10 +9,11 @@ from app.config import get_settings
 from app.db import ReadSessionDep, SessionDep
 from app.errors import PayloadTooLarge, responses
 from app.liveness import service, stereo_service
-from app.liveness.schemas import ChallengeCreate, ChallengeOut, StereoOut, VerdictOut
+from app.liveness.schemas import ChallengeCreate, ChallengeOut, PreviewOut, StereoOut, VerdictOut
 
 router = APIRouter(prefix="/api/liveness", tags=["liveness"])
 
+PREVIEW_BYTES = 512 * 1024
 ChallengeId = Annotated[str, Path(min_length=1, max_length=64)]
 
 
@@ -41,6 +42,16 @@ def answer_challenge(challenge_id: ChallengeId, session: SessionDep, reader: Rea
     settings = get_settings()
     data = _read_capped(video, settings.max_video_bytes, "video")
     return service.answer(session, reader, challenge_id, data, principal, settings)
+
+
+@router.post("/challenges/{challenge_id}/preview", response_model=PreviewOut,
+             operation_id="preview_liveness_face", responses=responses(404, 409, 410, 413, 415))
+def preview_face(challenge_id: ChallengeId, session: SessionDep, reader: ReadSessionDep, principal: Officer,
+                 frame: Annotated[UploadFile, File(description="A small still of the camera (JPEG or PNG)")]
+                 ) -> PreviewOut:
+    """The face box the console draws on its live preview while the challenge is open; a guide only."""
+    data = _read_capped(frame, PREVIEW_BYTES, "frame")
+    return service.preview_box(session, reader, challenge_id, data, principal)
 
 
 @router.post("/stereo", response_model=StereoOut, operation_id="check_liveness_stereo",

@@ -44,6 +44,12 @@ class VerdictOut(BaseModel):
     match: MatchOut | None = None
 
 
+class PreviewOut(BaseModel):
+    box: list[int] | None = Field(description="x, y, width, height of the largest face in the frame, or null")
+    width: int
+    height: int
+
+
 class StereoFeatures(BaseModel):
     vertices: dict[str, list[float]] = Field(description="The nine landmark vertices (x, y) on the left image")
     gradients: list[float] = Field(description="The eight summed disparity gradients from the nose tip "

@@ -24,7 +24,7 @@ from app.liveness import repository
 from app.liveness.analysis import VideoAnalysis, analyse, default_tracker
 from app.liveness.decision import Limits, Verdict, decide
 from app.liveness.models import LivenessChallenge
-from app.liveness.schemas import ChallengeCreate, ChallengeOut, MatchOut, VerdictOut
+from app.liveness.schemas import ChallengeCreate, ChallengeOut, MatchOut, PreviewOut, VerdictOut
 from app.liveness.video import VideoError, read_video_bytes
 
 # At most this many videos are decoded and analysed at once per process: each holds its frames in memory
@@ -78,6 +78,26 @@ def _refused(session: Session, principal: Principal, public_id: str, why: str, e
     append_committed(session, principal.actor, "liveness.answer", object_type="liveness_challenge",
                      object_id=public_id[:64], outcome="refused", detail={"why": why})
     return error
+
+
+def preview_box(session: Session, reader: Session, public_id: str, data: bytes, principal: Principal) -> PreviewOut:
+    """The face box for the console's live preview (a small still of the camera, while the challenge is open):
+    only a guide for the person; nothing of it counts toward the decision."""
+    from app.common.images import decode
+    from app.faces.locate import detect_faces
+
+    challenge = repository.get(reader, public_id)
+    if not _visible(challenge, principal):
+        raise NotFound(f"no liveness challenge with id {public_id[:64]!r}")
+    if challenge.answered_at is not None:
+        raise Conflict("This challenge was already answered: ask for a new one.")
+    if utcnow() > challenge.expires_at:
+        raise Gone("This challenge expired: ask for a new one.")
+    image = decode(data, "frame")
+    boxes = detect_faces(image)
+    record(session, principal.actor, "liveness.preview", object_type="liveness_challenge", object_id=public_id,
+           detail={"face": bool(boxes)})
+    return PreviewOut(box=list(boxes[0]) if boxes else None, width=image.shape[1], height=image.shape[0])
 
 
 def check_answerable(session: Session, reader: Session, public_id: str, principal: Principal,

@@ -3,13 +3,16 @@
 Landmarks on the left image give the nine vertices of Figure 6.3.5; the disparity (SGBM) gives the eight
 summed gradients from the nose tip; the Fisher direction (LDA, eqs. 6.5-6.12) and the nearest projected
 training sample decide. Nothing trained ships and no real stereo faces exist offline: the classifier is
-fitted once per process on the SYNTHETIC rendered pairs of `stereo.synthetic_dataset` (30 real, 90 fake),
-and the answer says so."""
+fitted on the SYNTHETIC rendered pairs of `stereo.synthetic_dataset` (30 real, 90 fake; seeded, so
+`data/stereo_lda.json` is that fit, written by `python -m app.liveness.stereo_service`), and the answer
+says so."""
 
 from __future__ import annotations
 
+import json
 import threading
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 from sqlalchemy.orm import Session
@@ -25,11 +28,22 @@ TRAINED_ON = "SYNTHETIC rendered pairs (30 textured 3-D faces, 90 flat or bent p
 _FIT_LOCK = threading.Lock()
 
 
-@lru_cache(maxsize=1)
-def _classifier() -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+FITTED = Path(__file__).with_name("data") / "stereo_lda.json"
+
+
+def fit() -> dict:
+    """The Fisher direction and the projected training samples, from the seeded synthetic pairs (about a
+    minute: 120 renderings and SGBM runs). `python -m app.liveness.stereo_service` writes it to FITTED."""
     feats, _, labels = stereo.synthetic_dataset()
     w = stereo.lda_direction(feats[labels == 0], feats[labels == 1])  # fake minus real: real projects lower
-    projected = feats @ w
+    return {"direction": w.tolist(), "projected": (feats @ w).tolist(), "labels": labels.tolist(),
+            "trained_on": TRAINED_ON}
+
+
+@lru_cache(maxsize=1)
+def _classifier() -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    fitted = json.loads(FITTED.read_text()) if FITTED.is_file() else fit()
+    w, projected, labels = (np.asarray(fitted[k]) for k in ("direction", "projected", "labels"))
     midpoint = float((projected[labels == 0].mean() + projected[labels == 1].mean()) / 2)
     return w, projected, labels, midpoint
 
@@ -81,3 +95,8 @@ def check(session: Session, left_bytes: bytes, right_bytes: bytes, principal: Pr
                                              gradients=[round(float(g), 3) for g in gradients],
                                              disparity_coverage=round(coverage, 3)),
                      trained_on=TRAINED_ON, reasons=reasons)
+
+
+if __name__ == "__main__":
+    FITTED.write_text(json.dumps(fit(), indent=1) + "\n")
+    print(f"wrote {FITTED}")

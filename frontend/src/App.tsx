@@ -15,6 +15,7 @@ import { RecordsPage } from "./pages/RecordsPage";
 import { ViewsPage } from "./pages/ViewsPage";
 import { AuditPage } from "./pages/AuditPage";
 import { AccountsPage } from "./pages/AccountsPage";
+import { LivenessPage } from "./pages/LivenessPage";
 
 type Boot = { state: "loading" } | { state: "signed-out"; reason?: string } | { state: "signed-in"; user: UserOut };
 
@@ -158,6 +159,9 @@ function Header() {
                 <NavItem href="/records" current={path.startsWith("/records")}>
                   Records
                 </NavItem>
+                <NavItem href="/liveness" current={path.startsWith("/liveness")}>
+                  Liveness check
+                </NavItem>
                 {session.can("analyst") && (
                   <NavItem href="/views" current={path.startsWith("/views")}>
                     Training views
@@ -200,8 +204,10 @@ function NavItem({ href, current, children }: { href: string; current: boolean; 
   );
 }
 
+const idParam = (value: string | null): number | undefined => (value && /^[1-9][0-9]{0,9}$/.test(value) ? Number(value) : undefined);
+
 function Routes() {
-  const { path } = useLocation();
+  const { path, query } = useLocation();
   let params: Record<string, string> | null;
   if (path === "/" || path === "/cases") return <CasesPage />;
   if ((params = match("/cases/:id", path))) return <CasePage caseId={Number(params.id)} />;
@@ -209,6 +215,7 @@ function Routes() {
   if ((params = match("/cases/:id/search", path))) return <SearchPage caseId={Number(params.id)} />;
   if ((params = match("/sketches/:id", path))) return <SketchPage sketchId={params.id} />;
   if (path === "/records") return <RecordsPage />;
+  if (path === "/liveness") return <LivenessPage personId={idParam(query.get("person"))} caseId={idParam(query.get("case"))} />;
   if (path === "/views") return <ViewsPage />;
   if (path === "/audit") return <AuditPage />;
   if (path === "/accounts") return <AccountsPage />;

@@ -8,6 +8,7 @@ separate `python -m app worker` process: the deployed shape.
 
 from __future__ import annotations
 
+import itertools
 import os
 import shutil
 import socket
@@ -17,12 +18,16 @@ import tempfile
 import time
 import urllib.request
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
 
 from tests.conftest import TEST_DATABASE_URL
 from tests.e2e.support import AXE, CHROMIUM, CHROMIUM_ARGS, DESKTOP, DIST, PASSWORD, ROOT, TABLET, Server
+
+
+_SERVERS = itertools.count()
 
 
 def _free_port() -> int:
@@ -33,6 +38,14 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="session")
 def server() -> Iterator[Server]:
+    with running_server() as handle:
+        yield handle
+
+
+@contextmanager
+def running_server(overrides: dict[str, str] | None = None) -> Iterator[Server]:
+    """Migrate, seed and serve a fresh database; `overrides` are extra environment settings (a test's
+    own server, e.g. the liveness test's deterministic challenge)."""
     if not (DIST / "index.html").is_file():
         pytest.fail("frontend/dist is not built: run `make frontend/dist/index.html` (make test does it)")
     tmp = Path(tempfile.mkdtemp(prefix="eyewitness-e2e-"))
@@ -42,7 +55,7 @@ def server() -> Iterator[Server]:
     if postgres:
         import psycopg
 
-        dbname = f"eyewitness_e2e_{os.getpid()}"
+        dbname = f"eyewitness_e2e_{os.getpid()}_{next(_SERVERS)}"
         admin = TEST_DATABASE_URL.replace("postgresql+psycopg://", "postgresql://")
         with psycopg.connect(admin, autocommit=True) as conn:
             conn.execute(f'DROP DATABASE IF EXISTS "{dbname}" WITH (FORCE)')
@@ -58,6 +71,7 @@ def server() -> Iterator[Server]:
         "EYEWITNESS_EMBEDDED_WORKER": "false" if postgres else "true",
         "EYEWITNESS_ENVIRONMENT": "development",
         "MUJOCO_GL": env.get("MUJOCO_GL", "disable"),
+        **(overrides or {}),
     })
     python = sys.executable
     log = open(tmp / "server.log", "w")  # noqa: SIM115 - closed at teardown

@@ -44,6 +44,9 @@ export function CasePage({ caseId }: { caseId: number }) {
                 Search possible matches
               </Link>
             )}
+            <Link className="button" href={`/liveness?case=${caseId}`}>
+              Liveness check
+            </Link>
             <button type="button" onClick={toggleStatus}>
               {c.status === "open" ? "Close case" : "Reopen case"}
             </button>
