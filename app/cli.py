@@ -123,7 +123,7 @@ def cmd_evaluate_faces(args: argparse.Namespace) -> None:
 def cmd_evaluate_liveness(args: argparse.Namespace) -> None:
     from app.liveness.evaluation import run_all
 
-    result = run_all(quick=args.quick, stereo=not args.no_stereo)
+    result = run_all(quick=args.quick, stereo=not args.no_stereo, issued_only=args.issued)
     print(json.dumps(result.to_json(), indent=2) if args.json else result.format_table())
 
 
@@ -222,6 +222,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--json", action="store_true")
     p.add_argument("--quick", action="store_true", help="plain captures only (no darker/smaller/mirrored variants)")
     p.add_argument("--no-stereo", action="store_true")
+    p.add_argument("--issued", action="store_true", help="only the challenges the service issues (fast)")
     p.set_defaults(func=cmd_evaluate_liveness)
 
     p = sub.add_parser("openapi", help="print the OpenAPI schema (the console's client is generated from it)")

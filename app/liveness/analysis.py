@@ -25,6 +25,9 @@ class Thresholds:
     turn_rise: float = 0.45  # nose offset (-1..1) away from the video's median pose
     turn_min: float = 0.5  # and beyond this absolute offset (about 30 degrees)
     turn_hold_s: float = 0.1
+    # back near the median pose this long (>= 3 frames) before a turn ends: prompts come seconds apart, so a
+    # shorter return is a tracking glitch inside one turn, not two turns
+    turn_back_s: float = 0.25
     turn_parallax: float = 0.04  # homography RMS (eye-corner distances) at a turn's peak: not a plane
     encode_every_s: float = 2.0
     cut_jump: float = 0.35  # landmark centroid jump between frames, in eye-corner distances: a cut
@@ -146,6 +149,7 @@ def detect_events(a: VideoAnalysis, th: Thresholds = Thresholds()) -> list[Event
     nose = _median3(a.nose)
     if np.any(~np.isnan(nose)):
         pose0 = float(np.nanmedian(nose))
+        settle = max(3, int(round(th.turn_back_s * fps)))
         for action, sign in (("turn_left", 1.0), ("turn_right", -1.0)):
             away = (sign * (nose - pose0) >= th.turn_rise) & (sign * nose >= th.turn_min)
             back = sign * (nose - pose0) < th.turn_rise / 3  # hysteresis: back near the median pose
@@ -154,8 +158,10 @@ def detect_events(a: VideoAnalysis, th: Thresholds = Thresholds()) -> list[Event
                 if not away[i]:
                     i += 1
                     continue
+                # the turn ends when the nose stays back for turn_back_s: the tracker loses a turned face's
+                # landmarks for a frame or two, which must not split one turn into two
                 j = i
-                while j < a.n_frames and not back[j]:
+                while j < a.n_frames and not back[j: j + settle].all():
                     j += 1
                 run = np.where(away[i:j])[0] + i
                 if len(run) >= max(2, th.turn_hold_s * fps):

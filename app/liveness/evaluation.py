@@ -19,6 +19,7 @@ import numpy as np
 
 from app.liveness import attacks, thesis
 from app.liveness.analysis import analyse, default_tracker
+from app.liveness.challenge import acceptable
 from app.liveness.decision import Limits, decide
 from app.liveness.video import Video, read_video
 
@@ -173,9 +174,12 @@ def attack_trials(base: list[Trial], species: tuple[str, ...] = SPECIES) -> list
                 out.append(Trial(trial.person, actions, Video(_assemble(trial.person, other), fps), "video_reordered"))
         if "second_challenge" in species:
             # this trial's recording answered to a fresh challenge (one different from the one it answered)
-            others = [c for c in challenges(trial.person) if c != actions]
-            pick = others[challenges(trial.person).index(actions) % len(others)] if actions in challenges(
-                trial.person) else others[0]
+            # (an issuable one for an issuable trial: the service never issues the others)
+            pool = challenges(trial.person) + challenges(trial.person, 4)
+            if acceptable(actions):
+                pool = [c for c in pool if acceptable(c)]
+            others = [c for c in pool if c != actions]
+            pick = others[pool.index(actions) % len(others)] if actions in pool else others[0]
             out.append(Trial(trial.person, pick, trial.video, "second_challenge"))
     return out
 
@@ -238,29 +242,42 @@ class Evaluation:
         return "\n".join(lines)
 
 
-def run(limits: Limits = Limits(), quick: bool = False) -> Evaluation:
+def run(limits: Limits = Limits(), quick: bool = False, issued_only: bool = False) -> Evaluation:
+    """`issued_only`: only the challenges the service can issue (app/liveness/challenge.py: a turn, never
+    palindromic), which this material answers with head_turns.gif alone; fast, and without the thesis's
+    method (its vocabulary has no turn)."""
     start = time.perf_counter()
     bona = bona_fide_trials(("",) if quick else VARIANTS)
+    if issued_only:
+        bona = [t for t in bona if acceptable(t.actions)]
     plain = [t for t in bona if t.variant == ""]
     attack = attack_trials(plain)
-    ours = MethodResult("ours (landmarks: EAR, mouth, yaw + parallax, order, same face)")
+    issued = MethodResult("ours, challenges as the service issues them (a turn, never palindromic)")
+    ours = MethodResult("ours, any order of each person's actions (no challenge rules)")
     theirs = MethodResult("thesis 6.2 (Haar eye band 65-75 %, teeth band 25-35 %)")
-    for t in bona:
+
+    def count(result: MethodResult, t: Trial, live: bool, reasons: list[str]) -> None:
+        if t.species is None:
+            result.bona_fide.append(live)
+            if not live:
+                result.failures.append(f"bona fide {t.person} {'/'.join(t.actions)} {t.variant}: {'; '.join(reasons)}")
+        else:
+            result.attacks.setdefault(t.species, []).append(live)
+            if live:
+                result.failures.append(f"{t.species} accepted: {t.person} {'/'.join(t.actions)}")
+
+    for t in bona + attack:
         live, reasons = _ours(t, limits)
-        ours.bona_fide.append(live)
-        if not live:
-            ours.failures.append(f"bona fide {t.person} {'/'.join(t.actions)} {t.variant}: {'; '.join(reasons)}")
-        if any(a in thesis.THESIS_ACTIONS for a in t.actions):
+        if acceptable(t.actions):
+            count(issued, t, live, reasons)
+        if not issued_only:
+            count(ours, t, live, reasons)
+        if (not issued_only and (t.species is None or t.species in THESIS_SPECIES)
+                and any(a in thesis.THESIS_ACTIONS for a in t.actions)):
             live, reasons = _theirs(t, limits)
-            theirs.bona_fide.append(live)
-    for t in attack:
-        live, reasons = _ours(t, limits)
-        ours.attacks.setdefault(t.species, []).append(live)
-        if live:
-            ours.failures.append(f"{t.species} accepted: {t.person} {'/'.join(t.actions)}")
-        if t.species in THESIS_SPECIES and any(a in thesis.THESIS_ACTIONS for a in t.actions):
-            live, _ = _theirs(t, limits)
-            theirs.attacks.setdefault(t.species, []).append(live)
+            count(theirs, t, live, reasons)
+        else:
+            _FACES.pop(id(t), None)
     notes = [
         "bona fide material: 2 persons (Pexels clip: blink, open mouth; head_turns.gif: turns), 3- and "
         "4-action challenges of each person's recorded actions, each plain, 30 % darker, 75 % size and "
@@ -270,7 +287,11 @@ def run(limits: Limits = Limits(), quick: bool = False) -> Evaluation:
         "the thesis's method is run only on challenges with a blink or open mouth (its vocabulary)",
         "photo_bent is ours only (the thesis's vocabulary has no turn to fake)",
     ]
-    return Evaluation([ours, theirs], time.perf_counter() - start, notes)
+    if issued_only:
+        notes.append("--issued: only the challenges the service issues; with this material they are head_turns.gif's "
+                     "L-R-L-R and R-L-R-L (the Pexels clip has no turn, so none of its trials is issuable)")
+    methods = [issued] if issued_only else [issued, ours, theirs]
+    return Evaluation(methods, time.perf_counter() - start, notes)
 
 
 @dataclass
@@ -308,11 +329,11 @@ class FullEvaluation:
         return "\n".join(lines)
 
 
-def run_all(quick: bool = False, stereo: bool = True) -> FullEvaluation:
+def run_all(quick: bool = False, stereo: bool = True, issued_only: bool = False) -> FullEvaluation:
     from app.liveness import stereo as st
 
     start = time.perf_counter()
-    challenge = run(quick=quick)
+    challenge = run(quick=quick, issued_only=issued_only)
     checks = results = None
     if stereo:
         checks = [c for c in (st.check_disparity("bm"), st.check_disparity("sgbm")) if c is not None]
