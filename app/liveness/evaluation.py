@@ -251,7 +251,8 @@ def run(limits: Limits = Limits(), quick: bool = False, issued_only: bool = Fals
     if issued_only:
         bona = [t for t in bona if acceptable(t.actions)]
     plain = [t for t in bona if t.variant == ""]
-    attack = attack_trials(plain)
+    # attacks from every capture variant when only the issuable trials run (few and short), else the plain ones
+    attack = attack_trials(bona if issued_only else plain)
     issued = MethodResult("ours, challenges as the service issues them (a turn, never palindromic)")
     ours = MethodResult("ours, any order of each person's actions (no challenge rules)")
     theirs = MethodResult("thesis 6.2 (Haar eye band 65-75 %, teeth band 25-35 %)")

@@ -1,9 +1,10 @@
 """Liveness decision time on a 10 s 640x360 video (goal: <= 3 s on this machine, issue 22).
 
-The video: 300 real frames (the Pexels clip, frames 229-471 and back) written as a 30 fps MP4. Measured in
-the same run, so machine load hits both alike: the baseline `decode only` (read_video: every frame decoded
-and kept), then `decide` (decode + face tracking + per-frame measures + events + identity samples + the
-verdict). Median of --repeats runs; wall and CPU seconds. The models are loaded before timing (once per
+The video: 300 real frames (the Pexels clip, frames 229-471 and back) written as a 30 fps MP4 and as the
+VP8 WebM a browser sends. Measured in the same run, so machine load hits all alike: the named baseline
+`decode only` (read_video: every frame decoded and kept), then `decide` (decode + face tracking +
+per-frame measures + events + identity samples + the verdict), then `route path` (the response route's
+own work on the WebM bytes: app.liveness.service.analyse_upload, then decide). Median of --repeats runs; wall and CPU seconds. The models are loaded before timing (once per
 server process, ~2.5 s).
 
 Run: python tests/benchmarks/bench_liveness.py [--repeats N]
@@ -35,8 +36,20 @@ def main() -> None:
     frames = (src + src[::-1])[:300]
     path = Path(tempfile.mkdtemp()) / "ten_seconds.mp4"
     write_video(path, frames, 30.0)
+    import cv2
+
+    webm_path = path.with_suffix(".webm")
+    writer = cv2.VideoWriter(str(webm_path), cv2.VideoWriter_fourcc(*"VP80"), 30.0, frames[0].shape[1::-1])
+    for frame in frames:
+        writer.write(frame)
+    writer.release()
+    webm = webm_path.read_bytes()
+    from app.config import get_settings
+    from app.liveness.service import analyse_upload
+
     default_tracker().track(frames[:1])  # load the models
-    rows: dict[str, list[tuple[float, float]]] = {"decode only (baseline)": [], "decide (decode + analysis)": []}
+    rows: dict[str, list[tuple[float, float]]] = {"decode only (baseline)": [], "decide (decode + analysis)": [],
+                                                  "route path (WebM upload)": []}
     verdict = None
     for _ in range(args.repeats):
         w, c = time.perf_counter(), time.process_time()
@@ -47,6 +60,9 @@ def main() -> None:
         analysis = analyse(video)
         verdict = decide(analysis, ("blink", "open_mouth", "blink"))
         rows["decide (decode + analysis)"].append((time.perf_counter() - w, time.process_time() - c))
+        w, c = time.perf_counter(), time.process_time()
+        decide(analyse_upload(webm, get_settings()), ("blink", "open_mouth", "blink"))
+        rows["route path (WebM upload)"].append((time.perf_counter() - w, time.process_time() - c))
     print(f"video: {len(video.frames)} frames {video.frames[0].shape[1]}x{video.frames[0].shape[0]} at "
           f"{video.fps:.0f} fps = {video.duration_s:.1f} s; {len(analysis.encoded_frames)} identity samples; "
           f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
@@ -56,8 +72,10 @@ def main() -> None:
         print(f"{name:30s} wall {wall:6.2f} s   cpu {cpu:6.2f} s   (median of {len(values)})")
     base = statistics.median(v[0] for v in rows["decode only (baseline)"])
     full = statistics.median(v[0] for v in rows["decide (decode + analysis)"])
-    print(f"decide / decode = {full / base:.1f}x; goal <= 3 s: {'met' if full <= 3.0 else 'NOT met'} ({full:.2f} s); "
-          f"verdict live={verdict.live}")
+    route = statistics.median(v[0] for v in rows["route path (WebM upload)"])
+    print(f"decide / baseline = {full / base:.1f}x; route / baseline = {route / base:.1f}x; goal <= 3 s wall: "
+          f"{'met' if route <= 3.0 else 'NOT met'} ({route:.2f} s on the route path); verdict live={verdict.live} "
+          f"(the back-and-forth clip answers no challenge: timing only)")
 
 
 if __name__ == "__main__":
