@@ -23,7 +23,9 @@ from tests.liveness import material
 pytestmark = pytest.mark.skipif(not material.AVAILABLE, reason="shared/datasets/video not found")
 
 COUNTDOWN_S, LEAD_S, SLOT_S = 3.0, 1.0, 3.0  # as LivenessPage.tsx
-ACTION_DELAY_S = 0.3  # the person starts each action this long after its prompt
+# the person starts each action this long after its prompt (the segments last 1.4-1.7 s of the 3 s slot;
+# the slack absorbs a late start of the page's timers on a loaded machine)
+ACTION_DELAY_S = 0.8
 TOTAL_S = 24.0  # longer than countdown + recording, so the file does not loop into the recording
 
 

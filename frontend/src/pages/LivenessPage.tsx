@@ -142,11 +142,13 @@ export function LivenessPage({ personId, caseId }: { personId?: number; caseId?:
     if (cancelled.current) return media.getTracks().forEach((t) => t.stop());
     stream.current = media;
     try {
+      // the challenge is asked for while the camera starts: its clock runs from the issue
+      const issuing = call(createLivenessChallenge({ body: personId ? { person_id: personId } : {} }));
       if (video.current) {
         video.current.srcObject = media;
         await video.current.play().catch(() => undefined);
       }
-      const issued = await call(createLivenessChallenge({ body: personId ? { person_id: personId } : {} }));
+      const issued = await issuing;
       setChallenge(issued);
       previewLoop(issued.id);
       for (let left = COUNTDOWN_S; left > 0; left--) {
