@@ -97,7 +97,7 @@ class Settings(BaseSettings):
     # upload is capped in bytes (a browser's VP8 at 2.5 Mbit/s is ~0.3 MB/s) and in recorded seconds.
     liveness_challenge_seconds: int = 120
     max_video_bytes: int = 25 * 1024 * 1024
-    liveness_max_video_seconds: float = 40.0
+    liveness_max_video_seconds: float = 20.0  # the console records 1 s + 3 s per action (4 at most) + 0.5 s
     # Tests only (refused in any other environment): every challenge gets these actions, comma-separated,
     # so a recorded real video can answer it. No route can set or read it.
     liveness_test_actions: str = ""

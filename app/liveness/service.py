@@ -30,6 +30,7 @@ from app.liveness.video import VideoError, read_video_bytes
 # At most this many videos are decoded and analysed at once per process: each holds its frames in memory
 # (a 10 s 640x360 clip is 200 MB decoded) and two cores' worth of CPU.
 _ANALYSES = threading.BoundedSemaphore(2)
+MAX_FPS = 30.0  # faster uploads keep every k-th frame: a blink lasts 100-400 ms, 3+ frames at 30 fps
 
 
 class Gone(AppError):
@@ -139,7 +140,7 @@ def analyse_upload(data: bytes, settings: Settings) -> VideoAnalysis:
     cap_s = settings.liveness_max_video_seconds
     with _ANALYSES:
         try:
-            video = read_video_bytes(data, suffix="." + kind, max_frames=int(cap_s * 60) + 2)
+            video = read_video_bytes(data, suffix="." + kind, max_frames=int(cap_s * MAX_FPS) + 2, max_fps=MAX_FPS)
         except VideoError as error:
             raise InvalidInput(f"video: {error} (a complete {kind.upper()} file is needed).",
                                {"field": "video", "allowed": list(VIDEO_TYPES.values())}) from None

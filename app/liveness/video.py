@@ -27,8 +27,10 @@ class Video:
         return np.arange(len(self.frames)) / self.fps
 
 
-def read_video(path: str | Path, max_width: int = 640, max_frames: int = 1800, default_fps: float = 30.0) -> Video:
-    """Every frame, scaled down to `max_width` (the analysis needs no more; a 1080p upload costs 9x less)."""
+def read_video(path: str | Path, max_width: int = 640, max_frames: int = 1800, default_fps: float = 30.0,
+               max_fps: float | None = None) -> Video:
+    """Every frame, scaled down to `max_width` (the analysis needs no more; a 1080p upload costs 9x less);
+    with `max_fps`, frames closer than 1/max_fps to the last kept one are dropped (memory: 640x360 is 0.7 MB a frame)."""
     import cv2
 
     capture = cv2.VideoCapture(str(path))
@@ -38,12 +40,19 @@ def read_video(path: str | Path, max_width: int = 640, max_frames: int = 1800, d
     # MediaRecorder's WebM often declares no rate (0) or a nonsense one (1000): fall back to the timestamps
     frames: list[np.ndarray] = []
     stamps: list[float] = []
+    # by the frames' own timestamps, whatever the file declares; a frame without a later stamp is kept
+    min_gap = 0.9 / max_fps if max_fps else 0.0
+    dropped = False
     try:
         while len(frames) < max_frames:
             ok, frame = capture.read()
             if not ok:
                 break
-            stamps.append(capture.get(cv2.CAP_PROP_POS_MSEC) / 1000.0)
+            stamp = capture.get(cv2.CAP_PROP_POS_MSEC) / 1000.0
+            if min_gap and stamps and stamps[-1] < stamp < stamps[-1] + min_gap:
+                dropped = True
+                continue
+            stamps.append(stamp)
             if frame.shape[1] > max_width:
                 scale = max_width / frame.shape[1]
                 frame = cv2.resize(frame, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
@@ -52,7 +61,7 @@ def read_video(path: str | Path, max_width: int = 640, max_frames: int = 1800, d
         capture.release()
     if not frames:
         raise VideoError("the video has no frames")
-    if not 1.0 <= fps <= 120.0:
+    if dropped or not 1.0 <= fps <= 120.0:
         span = stamps[-1] - stamps[0] if len(stamps) > 1 else 0.0
         fps = (len(stamps) - 1) / span if span > 0 else default_fps
     return Video(frames, float(fps))
