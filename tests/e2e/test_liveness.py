@@ -17,7 +17,7 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.e2e.conftest import _new_page, running_server
-from tests.e2e.support import CHROMIUM, CHROMIUM_ARGS, DESKTOP, screenshot, sign_in
+from tests.e2e.support import CHROMIUM, CHROMIUM_ARGS, DESKTOP, axe_violations, screenshot, sign_in
 from tests.liveness import material
 
 pytestmark = pytest.mark.skipif(not material.AVAILABLE, reason="shared/datasets/video not found")
@@ -89,7 +89,7 @@ def camera_browser(browser) -> Iterator:
     y4m.unlink(missing_ok=True)
 
 
-def test_a_live_check_runs_end_to_end_from_the_console(camera_browser, liveness_server) -> None:
+def test_a_live_check_runs_end_to_end_from_the_console(camera_browser, liveness_server, axe_source) -> None:
     context, page = _new_page(camera_browser, liveness_server, DESKTOP)
     context.grant_permissions(["camera"])
     try:
@@ -104,6 +104,7 @@ def test_a_live_check_runs_end_to_end_from_the_console(camera_browser, liveness_
         verdict = page.get_by_test_id("liveness-verdict")
         expect(verdict).to_be_visible(timeout=90_000)
         screenshot(page, "liveness-verdict")
+        assert not axe_violations(page, axe_source)
         text = page.locator(".verdict").inner_text()
         assert verdict.inner_text() == "Check passed: a live person answered", text
         assert "Same face throughout: yes" in text
@@ -113,7 +114,7 @@ def test_a_live_check_runs_end_to_end_from_the_console(camera_browser, liveness_
         context.close()
 
 
-def test_a_refused_camera_says_so_and_offers_the_check_later(browser, server) -> None:
+def test_a_refused_camera_says_so_and_offers_the_check_later(browser, server, axe_source) -> None:
     context, page = _new_page(browser, server, DESKTOP)
     # Chromium without a fake device or permission: getUserMedia is refused as a person refusing it would
     page.add_init_script("""
@@ -127,6 +128,7 @@ def test_a_refused_camera_says_so_and_offers_the_check_later(browser, server) ->
         expect(alert).to_contain_text("The camera was refused")
         expect(page.get_by_role("button", name="Try again")).to_be_visible()
         screenshot(page, "liveness-camera-refused")
+        assert not axe_violations(page, axe_source)
         page.get_by_role("button", name="Do the check later").click()
         expect(page).to_have_url(f"{server.url}/records")
         assert not [e for e in page.http_errors if "/api/liveness" in e]  # type: ignore[attr-defined]
