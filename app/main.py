@@ -41,7 +41,7 @@ SCENE_CSP = ("default-src 'self' data: blob:; script-src 'self' 'unsafe-inline' 
 
 SVG_CSP = "default-src 'none'; style-src 'unsafe-inline'; frame-ancestors 'self'"
 COMMON_HEADERS = ((b"x-content-type-options", b"nosniff"), (b"referrer-policy", b"no-referrer"),
-                  (b"permissions-policy", b"camera=(), geolocation=(), microphone=(self)"),
+                  (b"permissions-policy", b"camera=(self), geolocation=(), microphone=(self)"),
                   (b"cross-origin-opener-policy", b"same-origin"))
 
 
@@ -237,7 +237,8 @@ def create_app() -> FastAPI:
 
     app.add_middleware(RequestGuard, cookie_name=settings.cookie_name, caps=BodyCaps(
         default=settings.max_json_bytes, csv=settings.max_csv_bytes,
-        photo=settings.max_photo_bytes + MULTIPART_OVERHEAD, analysis=settings.max_analysis_bytes))
+        photo=settings.max_photo_bytes + MULTIPART_OVERHEAD, analysis=settings.max_analysis_bytes,
+        video=settings.max_video_bytes + MULTIPART_OVERHEAD, stereo=2 * settings.max_photo_bytes + MULTIPART_OVERHEAD))
     app.add_middleware(SecurityHeaders)
     app.add_middleware(StallWatchMiddleware, watch=stalls)  # outermost: it times the whole request
 
@@ -278,6 +279,7 @@ def api_routers() -> tuple[APIRouter, ...]:
     from app.faces.router import router as faces_router
     from app.cases.router import router as cases_router
     from app.kinematics.router import router as kinematics_router
+    from app.liveness.router import router as liveness_router
     from app.persons.router import router as persons_router
     from app.prototypes.router import router as prototypes_router
     from app.roughset.router import router as roughset_router
@@ -287,7 +289,7 @@ def api_routers() -> tuple[APIRouter, ...]:
 
     return (search_router, cases_router, persons_router, auth_router, sketches_router, prototypes_router,
             views_router, roughset_router, audit_router, calibration_router, kinematics_router,
-            faces_router)
+            faces_router, liveness_router)
 
 
 def _document_extra_models(app: FastAPI) -> None:

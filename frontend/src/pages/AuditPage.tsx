@@ -50,6 +50,10 @@ export const AUDIT_ACTIONS: [string, string][] = [
   ["sketch.done", "Sketch finished"],
   ["face.enrol", "Face enrolled from a photo"],
   ["face.search", "Search by photo"],
+  ["liveness.challenge", "Liveness check issued"],
+  ["liveness.answer", "Liveness check answered"],
+  ["liveness.preview", "Liveness preview frame"],
+  ["liveness.stereo", "Stereo liveness check"],
 ];
 const OUTCOMES = ["success", "denied", "failed", "error"];
 

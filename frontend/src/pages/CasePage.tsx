@@ -48,6 +48,9 @@ export function CasePage({ caseId }: { caseId: number }) {
             <Link className="button" href={`/cases/${caseId}/faces`}>
               Search by photo
             </Link>
+            <Link className="button" href={`/liveness?case=${caseId}`}>
+              Liveness check
+            </Link>
             <button type="button" onClick={toggleStatus}>
               {c.status === "open" ? "Close case" : "Reopen case"}
             </button>
