@@ -7,6 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter, File, Form, UploadFile
 
 from app.auth.deps import Officer
+from app.common.text import Text
 from app.common.types import MAX_ID
 from app.config import get_settings
 from app.db import ReadSessionDep, SessionDep
@@ -33,10 +34,10 @@ def search_faces(
     reader: ReadSessionDep,
     principal: Officer,
     photo: Annotated[UploadFile, File(description="the probe: JPEG, PNG or WebP")],
-    method: Annotated[str | None, Form(max_length=64, description="a name from /api/faces/methods; "
+    method: Annotated[Text | None, Form(max_length=64, description="a name from /api/faces/methods; "
                                        "default the best")] = None,
     limit: Annotated[int, Form(ge=1, le=100)] = 30,
-    description: Annotated[str | None, Form(max_length=20_000, description="a JSON object, the same as "
+    description: Annotated[Text | None, Form(max_length=20_000, description="a JSON object, the same as "
                                             "/api/search's description, fused with the photo")] = None,
     face: Annotated[int | None, Form(ge=0, le=1000, description="which face of faces to search with; "
                                      "default the largest")] = None,

@@ -51,7 +51,7 @@ def _dlib_models():  # noqa: ANN202
     encoder); the 68-point predictor (100 MB) is liveness's alone (app/faces uses the 5-point one)."""
     import dlib
 
-    from app.faces import models as faces_models
+    from app.faces import dlib_models as faces_models
 
     return (faces_models.detector(), dlib.shape_predictor(_model_path("shape_predictor_68_face_landmarks.dat")),
             faces_models.embedder())

@@ -89,7 +89,8 @@ def test_console_shows_training_state_then_the_new_models_matches(page: Page, se
     training = page.get_by_role("status").filter(has_text="It is being trained")
     expect(training).to_be_visible()
     expect(training).to_contain_text(f"Searches answer meanwhile from the model trained on {seeded} views.")
-    expect(page.get_by_role("option", name=f"{METHOD} (training)")).to_be_attached()
+    label = method_state(server)["label"]  # the method named in words (issue 19)
+    expect(page.get_by_role("option", name=f"{label} (training)")).to_be_attached()
     screenshot(page, "search-training")
 
     # A search meanwhile answers at once; from the previous model it says so, with that model's views.
@@ -107,7 +108,7 @@ def test_console_shows_training_state_then_the_new_models_matches(page: Page, se
     assert after["trained_on"] >= seeded + imported, after
     expect(page.get_by_text(f"Trained on {after['trained_on']} training views.")).to_be_visible(timeout=30_000)
     expect(training).to_have_count(0)
-    expect(page.get_by_role("option", name=METHOD, exact=True)).to_be_attached()
+    expect(page.get_by_role("option", name=method_state(server)["label"], exact=True)).to_be_attached()
     answer = search(page, "Search again")
     assert answer["model"]["current"] is True and answer["model"]["views"] == after["trained_on"], answer["model"]
     expect(stale).to_have_count(0)

@@ -40,6 +40,7 @@ export const AUDIT_ACTIONS: [string, string][] = [
   ["person.appearances", "Record's searches viewed"],
   ["person.photo_add", "Photo added"],
   ["person.photo_view", "Photo viewed"],
+  ["person.photo_face_view", "Photo's faces viewed"],
   ["person.composite_view", "Record composite viewed"],
   ["view.create", "Training view added"],
   ["view.import", "Training views imported"],
