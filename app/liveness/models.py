@@ -27,3 +27,5 @@ class LivenessChallenge(Base):
     answered_at: Mapped[datetime | None] = mapped_column(UTCDateTime, nullable=True)
     live: Mapped[bool | None] = mapped_column(nullable=True)
     verdict: Mapped[dict[str, Any] | None] = mapped_column(JSONType, nullable=True)
+    # The first preview frame (the camera started for this check): audited once, not once per frame.
+    previewed_at: Mapped[datetime | None] = mapped_column(UTCDateTime, nullable=True)

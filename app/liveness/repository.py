@@ -30,3 +30,13 @@ def claim(session: Session, challenge_id: int, at: datetime, live: bool, verdict
         .values(answered_at=at, live=live, verdict=verdict)
         .execution_options(synchronize_session=False))
     return result.rowcount == 1
+
+
+def first_preview(session: Session, challenge_id: int, at: datetime) -> bool:
+    """Marks the challenge's camera as started, unless it already is (True: this is the first preview)."""
+    result = session.execute(
+        update(LivenessChallenge)
+        .where(LivenessChallenge.id == challenge_id, LivenessChallenge.previewed_at.is_(None))
+        .values(previewed_at=at)
+        .execution_options(synchronize_session=False))
+    return result.rowcount == 1

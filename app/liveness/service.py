@@ -96,8 +96,9 @@ def preview_box(session: Session, reader: Session, public_id: str, data: bytes, 
         raise Gone("This challenge expired: ask for a new one.")
     image = decode(data, "frame")
     boxes = detect_faces(image)
-    record(session, principal.actor, "liveness.preview", object_type="liveness_challenge", object_id=public_id,
-           detail={"face": bool(boxes)})
+    if repository.first_preview(session, challenge.id, utcnow()):  # the camera started: once, not per frame
+        record(session, principal.actor, "liveness.preview", object_type="liveness_challenge",
+               object_id=public_id, detail={"face": bool(boxes)})
     return PreviewOut(box=list(boxes[0]) if boxes else None, width=image.shape[1], height=image.shape[0])
 
 

@@ -36,6 +36,7 @@ def upgrade() -> None:
     sa.Column('answered_at', sa.DateTime(timezone=True), nullable=True),
     sa.Column('live', sa.Boolean(), nullable=True),
     sa.Column('verdict', JSON, nullable=True),
+    sa.Column('previewed_at', sa.DateTime(timezone=True), nullable=True),
     sa.ForeignKeyConstraint(['issued_by_id'], ['users.id'], name=op.f('fk_liveness_challenges_issued_by_id_users')),
     sa.ForeignKeyConstraint(['person_id'], ['persons.id'], name=op.f('fk_liveness_challenges_person_id_persons')),
     sa.PrimaryKeyConstraint('id', name=op.f('pk_liveness_challenges')),

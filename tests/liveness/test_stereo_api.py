@@ -62,7 +62,7 @@ def test_bad_stereo_input_names_the_field(client, officer, pairs):
 
 
 @pytest.mark.skipif(not material.AVAILABLE, reason="shared/datasets/video not found")
-def test_the_preview_box_finds_the_real_face_while_the_challenge_is_open(client, officer, login):
+def test_the_preview_box_finds_the_real_face_while_the_challenge_is_open(client, officer, login, db):
     made = client.post("/api/liveness/challenges", headers=officer, json={}).json()
     frame = material.evaluation._source(material.TURNS).frames[30]
     ok, jpg = cv2.imencode(".jpg", frame)
@@ -75,3 +75,7 @@ def test_the_preview_box_finds_the_real_face_while_the_challenge_is_open(client,
     assert client.post(url, headers=officer, files={"frame": ("e.jpg", empty.tobytes(), "image/jpeg")}).json()["box"] is None
     other = login("officer")
     assert client.post(url, headers=other, files={"frame": ("f.jpg", jpg.tobytes(), "image/jpeg")}).status_code == 404
+    # The console sends a frame a second: the camera's start is audited once, not every frame.
+    previews = db.scalars(select(AuditEvent).where(AuditEvent.object_id == made["id"],
+                                                   AuditEvent.action == "liveness.preview")).all()
+    assert len(previews) == 1 and previews[0].detail == {"face": True}
