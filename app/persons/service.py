@@ -206,7 +206,10 @@ def import_csv(session: Session, body: bytes, actor: Actor) -> int:
                 "reason": "CSV import", "data": {**{key: p[key] for key in vocab.ATTRIBUTE_KEYS},
                                                  "external_id": p["external_id"], "notes": "", "deleted": False}}
                for p in people]
-    existing = repository.existing_external_ids(session, list(seen))
+    # (only well-formed ids are looked up: a malformed one, e.g. with a NUL that PostgreSQL refuses in any
+    # text parameter, is already reported above)
+    existing = repository.existing_external_ids(
+        session, [i for i in seen if re.fullmatch(EXTERNAL_ID_PATTERN, i or "")])
     for external_id in sorted(existing):
         number = seen[external_id]
         errors.append({"row": number, "line": rows[number - 1][0], "column": "external_id",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from sqlalchemy.orm import Session
@@ -14,6 +15,7 @@ from app.common.types import utcnow
 from app.config import get_settings
 from app.errors import InvalidInput, NotFound
 from app.persons import repository as persons
+from app.persons.schemas import EXTERNAL_ID_PATTERN
 from app.persons.service import validate_row
 from app.views import repository
 from app.views.models import TrainingView, as_said, range_columns
@@ -73,7 +75,11 @@ def import_csv(session: Session, body: bytes, actor: Actor) -> int:
         errors.extend(row_errors)
         values.update(condition=condition, witness=witness)
         clean.append((number, line, values))
-    known = persons.ids_by_external_id(session, sorted({v.get("person_external_id", "") for _, _, v in clean}))
+    # Only well-formed ids are looked up (a NUL, say, is refused by PostgreSQL in any text parameter); a
+    # malformed one is not known, so it is reported below like any unknown id.
+    wanted = {v.get("person_external_id", "") for _, _, v in clean}
+    known = persons.ids_by_external_id(
+        session, sorted(i for i in wanted if re.fullmatch(EXTERNAL_ID_PATTERN, i or "")))
     for number, line, values in clean:
         external_id = values.get("person_external_id", "")
         if external_id not in known:

@@ -251,3 +251,16 @@ def test_another_officers_statement_is_404_as_if_it_did_not_exist(client, login)
     jid = job.json()["id"]
     theirs = client.get(f"/api/sketches/{jid}", headers=other)
     assert theirs.status_code == 404 and theirs.json()["message"] == f"no sketch job with id {jid}", theirs.text
+
+
+def test_control_characters_in_an_id_to_look_up_are_a_422_not_a_database_error(client, analyst):
+    """A malformed id in a file is reported and never sent to the database (PostgreSQL refuses a NUL in any
+    text parameter: the lookup of existing ids was a 500 there)."""
+    from tests.api_fixtures import CSV_HEADER
+
+    header = "person_external_id," + CSV_HEADER.split(",", 1)[1]
+    body = header + "P-\x00GHOST,F,28,162,4,2,3,1,6,1,1\n"
+    response = client.post("/api/views/import", headers={**analyst, "Content-Type": "text/csv"},
+                           content=body.encode())
+    assert response.status_code == 422, response.text
+    assert any(e["column"] == "person_external_id" and e["line"] == 2 for e in response.json()["errors"])
