@@ -53,8 +53,8 @@ def _dlib_models():  # noqa: ANN202
 
     from app.faces import dlib_models as faces_models
 
-    return (faces_models.detector(), dlib.shape_predictor(_model_path("shape_predictor_68_face_landmarks.dat")),
-            faces_models.embedder())
+    predictor = faces_models.locked(dlib.shape_predictor(_model_path("shape_predictor_68_face_landmarks.dat")))
+    return faces_models.detector(), predictor, faces_models.embedder()
 
 
 def _points(shape) -> np.ndarray:  # noqa: ANN001

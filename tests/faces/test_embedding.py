@@ -41,3 +41,16 @@ def test_one_enrolled_photo_identifies_ten_people(orl) -> None:
         probe = embedding.embed(_image(orl, p, 6))
         right += int(np.argmin([np.linalg.norm(probe - g) for g in gallery])) + 1 == p
     assert right >= 9
+
+
+def test_threads_may_embed_at_once(orl) -> None:
+    """An upload's request thread and the thread computing its other templates embed at the same time; dlib's
+    network is not safe for that (it crashed the server: "munmap_chunk(): invalid pointer"), so calls take
+    turns. Without the lock this test dies with the process or gets wrong numbers."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    images = [_image(orl, p, n) for p in (1, 2, 3, 4) for n in (1, 2)]
+    alone = [embedding.embed(image) for image in images]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        together = list(pool.map(embedding.embed, images * 4))
+    assert all(np.array_equal(got, alone[i % len(images)]) for i, got in enumerate(together))
