@@ -18,22 +18,15 @@ _counter = itertools.count(1)
 
 @pytest.fixture
 def app(connection):
-    from app.db import database_state, get_read_scope, get_read_session, get_session
+    from app.db import database_state, get_read_scope, get_read_session, get_session, unit_of_work
     from app.main import create_app
 
     application = create_app()
 
     def session_in_test_transaction() -> Iterator[Session]:
-        session = Session(bind=connection, join_transaction_mode="create_savepoint", expire_on_commit=False,
-                          autoflush=False)
-        try:
+        with unit_of_work(Session(bind=connection, join_transaction_mode="create_savepoint",
+                                  expire_on_commit=False, autoflush=False)) as session:
             yield session
-            session.commit()
-        except BaseException:
-            session.rollback()
-            raise
-        finally:
-            session.close()
 
     def read_session_in_test_transaction(session: Session = Depends(get_session, scope="function")) -> Session:  # noqa: B008
         return session  # the same session: two on one connection would interleave their savepoints

@@ -500,9 +500,8 @@ def read_scope() -> Iterator[Session]:
 
 
 @contextmanager
-def session_scope() -> Iterator[Session]:
-    """The same unit of work outside a request (CLI, worker)."""
-    session = get_sessionmaker()()
+def unit_of_work(session: Session) -> Iterator[Session]:
+    """``session`` committed when the block ends, rolled back if it raises, closed either way."""
     try:
         yield session
         session.commit()
@@ -511,6 +510,11 @@ def session_scope() -> Iterator[Session]:
         raise
     finally:
         session.close()
+
+
+def session_scope() -> AbstractContextManager[Session]:
+    """The same unit of work outside a request (CLI, worker)."""
+    return unit_of_work(get_sessionmaker()())
 
 
 # scope="function": the commit runs before the response is sent (FastAPI's default would run it after,

@@ -28,7 +28,8 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from app.audit.service import Actor
 from app.auth.service import create_user
-from app.db import get_read_scope, get_read_session, get_session, make_engine, sqlite_path, write_gate
+from app.db import (get_read_scope, get_read_session, get_session, make_engine, sqlite_path, unit_of_work,
+                    write_gate)
 from app.search import service
 from app.search.methods.roughset import RoughSetMethod
 from app.search.service import SearchEngine
@@ -108,15 +109,8 @@ def served(database, migrated_engine, monkeypatch) -> Iterator[Served]:
     app = create_app()
 
     def write_session() -> Iterator[Session]:
-        session = writes()
-        try:
+        with unit_of_work(writes()) as session:
             yield session
-            session.commit()
-        except BaseException:
-            session.rollback()
-            raise
-        finally:
-            session.close()
 
     def read_session() -> Iterator[Session]:
         session = reads()

@@ -52,14 +52,20 @@ def rss_mb() -> float:
     return float("nan")
 
 
+def trained_views(population, with_views: int, rng: np.random.Generator, seed: int):  # noqa: ANN001, ANN201
+    """``with_views`` persons of ``population`` drawn with ``rng``, and 5 viewed training views of each (their
+    person numbers those of the whole population)."""
+    persons = len(population)
+    trained = np.sort(rng.choice(persons, size=min(with_views, persons), replace=False))
+    views = witnesses.simulate_views(population.subset(trained), 5, "viewed", seed=seed + 1).training_views()
+    return trained, type(views)(trained[views.person], views.gender, views.age, views.height, views.codes,
+                                views.confidence, views.condition, views.witness)
+
+
 def build(persons: int, with_views: int, queries: int, fused: int, seed: int):
     population = witnesses.simulate_population(persons, seed)
     rng = np.random.default_rng(seed)
-    trained = np.sort(rng.choice(persons, size=min(with_views, persons), replace=False))
-    train = witnesses.simulate_views(population.subset(trained), 5, "viewed", seed=seed + 1)
-    views = train.training_views()
-    views = type(views)(trained[views.person], views.gender, views.age, views.height, views.codes,
-                        views.confidence, views.condition, views.witness)
+    trained, views = trained_views(population, with_views, rng, seed)
     # Test persons: half with training views, half without.
     half = queries // 2
     test_rows = np.concatenate([rng.choice(trained, half), rng.choice(persons, queries - half)])

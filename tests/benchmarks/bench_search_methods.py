@@ -36,26 +36,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from app.evaluation import witnesses  # noqa: E402
 from app.search.methods import METHODS, create_method  # noqa: E402
+from tests.benchmarks.bench_search import rss_mb, trained_views  # noqa: E402
 
 LIMIT = 30
 GOAL_SLOWEST_S = 10.0
 
 
-def rss_mb() -> float:
-    with open("/proc/self/status") as status:
-        for line in status:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024
-    return float("nan")
-
-
 def build(persons: int, max_trained: int, queries: int, fused: int, seed: int):
     population = witnesses.simulate_population(persons, seed)
     rng = np.random.default_rng(seed)
-    trained = np.sort(rng.choice(persons, size=min(max_trained, persons), replace=False))
-    train = witnesses.simulate_views(population.subset(trained), 5, "viewed", seed=seed + 1).training_views()
-    views = type(train)(trained[train.person], train.gender, train.age, train.height, train.codes,
-                        train.confidence, train.condition, train.witness)
+    trained, views = trained_views(population, max_trained, rng, seed)
     single_rows = rng.choice(trained, queries)
     single = witnesses.simulate_views(population.subset(single_rows), 1, "viewed", seed=seed + 2,
                                       witness_offset=10**7).training_views()

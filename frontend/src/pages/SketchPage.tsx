@@ -214,12 +214,7 @@ function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
         <table className="metrics">
           <caption className="sr-only">Figures of the simulated drawing</caption>
           <tbody>
-            {main.map((k) => (
-              <tr key={k}>
-                <th scope="row">{k.replace(/_/g, " ")}</th>
-                <td>{metricText(k, metrics[k])}</td>
-              </tr>
-            ))}
+            <MetricRows keys={main} metrics={metrics} />
           </tbody>
         </table>
       </TableWrap>
@@ -229,12 +224,7 @@ function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
           <table className="metrics">
             <caption className="sr-only">More figures of the simulated drawing</caption>
             <tbody>
-              {simple.map((k) => (
-                <tr key={k}>
-                  <th scope="row">{k.replace(/_/g, " ")}</th>
-                  <td>{metricText(k, metrics[k])}</td>
-                </tr>
-              ))}
+              <MetricRows keys={simple} metrics={metrics} />
             </tbody>
           </table>
           {nested.map((k) => (
@@ -246,6 +236,19 @@ function Metrics({ metrics }: { metrics?: Record<string, unknown> }) {
         </details>
       ) : null}
     </div>
+  );
+}
+
+function MetricRows({ keys, metrics }: { keys: string[]; metrics: Record<string, unknown> }) {
+  return (
+    <>
+      {keys.map((k) => (
+        <tr key={k}>
+          <th scope="row">{k.replace(/_/g, " ")}</th>
+          <td>{metricText(k, metrics[k])}</td>
+        </tr>
+      ))}
+    </>
   );
 }
 
