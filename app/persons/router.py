@@ -4,6 +4,7 @@ from typing import Annotated, Literal
 
 from fastapi import APIRouter, BackgroundTasks, Depends, File, Query, Response, UploadFile
 from fastapi.responses import StreamingResponse
+from sqlalchemy.orm import Session
 
 from app.audit.service import record
 from app.auth.deps import Analyst, Officer
@@ -16,6 +17,7 @@ from app.errors import InvalidInput, NotFound, responses
 from app.faces import service as faces
 from app.faces.schemas import FaceChoice, PhotoEnrolledOut
 from app.persons import repository, service
+from app.persons.models import PersonPhoto
 from app.persons.schemas import (
     ImportResult,
     PersonCreate,
@@ -157,13 +159,18 @@ def add_photo(person_id: PathId, session: SessionDep, principal: Analyst, backgr
     return _enrolled(row, outcome)
 
 
+def _photo(session: Session, person_id: int, photo_id: int) -> PersonPhoto:
+    photo = repository.photo(session, person_id, photo_id)
+    if photo is None:
+        raise NotFound(f"no photo {photo_id} on person {person_id}")
+    return photo
+
+
 @router.get("/{person_id}/photos/{photo_id}/face", response_model=PhotoEnrolledOut,
             operation_id="get_person_photo_face", responses=responses(404))
 def get_photo_face(person_id: PathId, photo_id: PathId, session: SessionDep, principal: Officer) -> PhotoEnrolledOut:
     """The faces found on a stored photo and the one enrolled for search."""
-    row = repository.photo(session, person_id, photo_id)
-    if row is None:
-        raise NotFound(f"no photo {photo_id} on person {person_id}")
+    row = _photo(session, person_id, photo_id)
     record(session, principal.actor, "person.photo_face_view", object_type="person", object_id=person_id,
            detail={"photo_id": photo_id})
     return _enrolled(row, faces.enrolment_of(session, photo_id))
@@ -186,9 +193,7 @@ def choose_photo_face(person_id: PathId, photo_id: PathId, session: SessionDep, 
             responses={200: {"content": {"image/jpeg": {}, "image/png": {}, "image/webp": {}}},
                        **responses(404)})
 def get_photo(person_id: PathId, photo_id: PathId, session: SessionDep, principal: Officer) -> Response:
-    photo = repository.photo(session, person_id, photo_id)
-    if photo is None:
-        raise NotFound(f"no photo {photo_id} on person {person_id}")
+    photo = _photo(session, person_id, photo_id)
     record(session, principal.actor, "person.photo_view", object_type="person", object_id=person_id,
            detail={"photo_id": photo_id})
     return Response(photo.data, media_type=photo.content_type,

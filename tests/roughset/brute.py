@@ -76,21 +76,8 @@ def rule_measures(X, y, conditions: dict[int, int], decision: int) -> tuple[int,
 
 def minimal_rules(X, y, attrs) -> set[tuple[tuple[tuple[int, int], ...], int]]:
     """Value reducts: per object, the minimal S within attrs (known answers only) whose matching objects
-    all share its decision."""
-    out = set()
-    for i in range(X.shape[0]):
-        known = [a for a in attrs if X[i, a] != UNKNOWN]
-        found: list[tuple[int, ...]] = []
-        for size in range(1, len(known) + 1):
-            for subset in combinations(known, size):
-                if any(set(f) <= set(subset) for f in found):
-                    continue
-                conds = {a: int(X[i, a]) for a in subset}
-                support, matches, _, _ = rule_measures(X, y, conds, int(y[i]))
-                if support == matches:
-                    found.append(subset)
-                    out.add((tuple(sorted(conds.items())), int(y[i])))
-    return out
+    all share its decision (the threshold rules at certainty 1)."""
+    return threshold_rules(X, y, attrs, 1.0)
 
 
 def threshold_rules(X, y, attrs, threshold: float) -> set[tuple[tuple[tuple[int, int], ...], int]]:

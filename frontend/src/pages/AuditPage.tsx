@@ -57,6 +57,28 @@ export const AUDIT_ACTIONS: [string, string][] = [
   ["liveness.stereo", "Stereo liveness check"],
 ];
 const OUTCOMES = ["success", "denied", "failed", "error"];
+/** The object types the service's audit events name (app/**: `object_type=` of its `record(...)` calls). */
+const OBJECT_TYPES = ["case", "statement", "person", "search", "view", "sketch", "user", "face_search",
+  "liveness_challenge", "liveness_stereo"];
+
+/** One of the filter's choices: a labelled select with "any" first. */
+function FilterSelect({ label, any, value, options, onChange }: {
+  label: string; any: string; value: string | undefined; options: [string, string][]; onChange: (value: string) => void;
+}) {
+  return (
+    <label>
+      {label}
+      <select aria-label={label} value={value ?? ""} onChange={(e) => onChange(e.target.value)}>
+        <option value="">{any}</option>
+        {options.map(([code, words]) => (
+          <option key={code} value={code}>
+            {words}
+          </option>
+        ))}
+      </select>
+    </label>
+  );
+}
 
 type Filters = Record<"username" | "action" | "outcome" | "object_type" | "object_id" | "since" | "until", string>;
 
@@ -116,50 +138,14 @@ export function AuditPage() {
       ) : null}
       <ErrorMessage error={chainError} />
       <FilterForm label="Filter the audit trail" onFilter={apply} onClear={clear}>
-        <label>
-          Action
-          <select aria-label="Action" value={filters.action ?? ""} onChange={(e) => set("action", e.target.value)}>
-            <option value="">any action</option>
-            {AUDIT_ACTIONS.map(([code, words]) => (
-              <option key={code} value={code}>
-                {words} ({code})
-              </option>
-            ))}
-          </select>
-        </label>
-        <label>
-          User
-          <select aria-label="User" value={filters.username ?? ""} onChange={(e) => set("username", e.target.value)}>
-            <option value="">anyone</option>
-            {(users.data ?? []).map((u) => (
-              <option key={u.username} value={u.username}>
-                {u.username} ({u.role})
-              </option>
-            ))}
-          </select>
-        </label>
-        <label>
-          Outcome
-          <select aria-label="Outcome" value={filters.outcome ?? ""} onChange={(e) => set("outcome", e.target.value)}>
-            <option value="">any outcome</option>
-            {OUTCOMES.map((o) => (
-              <option key={o} value={o}>
-                {o}
-              </option>
-            ))}
-          </select>
-        </label>
-        <label>
-          Object type
-          <select aria-label="Object type" value={filters.object_type ?? ""} onChange={(e) => set("object_type", e.target.value)}>
-            <option value="">any</option>
-            {["case", "statement", "person", "search", "view", "sketch", "user"].map((o) => (
-              <option key={o} value={o}>
-                {o}
-              </option>
-            ))}
-          </select>
-        </label>
+        <FilterSelect label="Action" any="any action" value={filters.action} onChange={(v) => set("action", v)}
+          options={AUDIT_ACTIONS.map(([code, words]): [string, string] => [code, `${words} (${code})`])} />
+        <FilterSelect label="User" any="anyone" value={filters.username} onChange={(v) => set("username", v)}
+          options={(users.data ?? []).map((u): [string, string] => [u.username, `${u.username} (${u.role})`])} />
+        <FilterSelect label="Outcome" any="any outcome" value={filters.outcome} onChange={(v) => set("outcome", v)}
+          options={OUTCOMES.map((o): [string, string] => [o, o])} />
+        <FilterSelect label="Object type" any="any" value={filters.object_type} onChange={(v) => set("object_type", v)}
+          options={OBJECT_TYPES.map((o): [string, string] => [o, o.replace(/_/g, " ")])} />
         <label>
           Object id
           <input value={filters.object_id ?? ""} onChange={(e) => set("object_id", e.target.value)} inputMode="numeric" size={8} />
